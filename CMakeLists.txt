@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(aerod VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+option(AEROD_WERROR "Treat warnings as errors" OFF)
+option(AEROD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AEROD_BUILD_TESTS "Build the tests" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+
+# One warning set for every target of the project.
+add_library(aerod_warnings INTERFACE)
+target_compile_options(aerod_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion
+  -Wstrict-prototypes -Wmissing-prototypes -Wformat=2 -Wvla -Wcast-qual
+  -Wundef -Wnull-dereference)
+if(AEROD_WERROR)
+  target_compile_options(aerod_warnings INTERFACE -Werror)
+endif()
+if(AEROD_SANITIZE)
+  target_compile_options(aerod_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(aerod_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(server)
+add_subdirectory(bench)
+
+if(AEROD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+add_executable(bench_barrowman bench_barrowman.c)
+target_link_libraries(bench_barrowman PRIVATE aero_core_static aerod_warnings)

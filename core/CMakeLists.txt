@@ -1,0 +1,40 @@
+# The aero core: pure C11, no I/O. Built static and shared from one object set.
+set(AERO_CORE_SOURCES
+  src/status.c
+  src/quadrature.c
+  src/nose.c
+  src/validate.c
+  src/geometry.c
+  src/barrowman.c)
+
+add_library(aero_core_objects OBJECT ${AERO_CORE_SOURCES})
+set_target_properties(aero_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(aero_core_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(aero_core_objects PRIVATE aerod_warnings)
+
+find_library(MATH_LIBRARY m REQUIRED)
+
+add_library(aero_core_static STATIC $<TARGET_OBJECTS:aero_core_objects>)
+add_library(aero_core_shared SHARED $<TARGET_OBJECTS:aero_core_objects>)
+foreach(t aero_core_static aero_core_shared)
+  set_target_properties(${t} PROPERTIES OUTPUT_NAME aero)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${t} PUBLIC ${MATH_LIBRARY})
+endforeach()
+set_target_properties(aero_core_shared PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(AEROD_SANITIZE)
+  target_link_libraries(aero_core_shared PRIVATE aerod_warnings)
+endif()
+
+install(TARGETS aero_core_static aero_core_shared
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/aero DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+configure_file(aero.pc.in ${CMAKE_CURRENT_BINARY_DIR}/aero.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aero.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

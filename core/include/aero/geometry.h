@@ -1,0 +1,71 @@
+/* Derived geometry of a validated vehicle (SI units, angles in radians). */
+#ifndef AERO_GEOMETRY_H
+#define AERO_GEOMETRY_H
+
+#include <stdbool.h>
+#include "aero/status.h"
+#include "aero/vehicle.h"
+
+/* A body of revolution's solid properties (nose or transition). */
+typedef struct {
+    double volume;
+    double planform_area;       /* side-view projected area */
+    double planform_centroid;   /* from the component's fore end */
+} aero_solid;
+
+typedef struct {
+    double x_fore;              /* nose tip to fore end */
+    double x_aft;
+    aero_solid solid;           /* tubes too: a cylinder */
+    double half_angle;          /* transition cone half-angle, signed: > 0 shrinks aft */
+} aero_body_geometry;
+
+typedef struct {
+    double planform_area;       /* one fin */
+    double mid_chord_length;    /* L_F: root mid-chord to tip mid-chord */
+    double sweep_length;        /* X_R: axial distance root LE to tip LE */
+    double le_sweep;            /* leading-edge sweep angle */
+    double mid_chord_sweep;
+    double aspect_ratio;        /* 2 s^2 / A, two fins as one wing */
+    double taper_ratio;         /* C_T / C_R */
+    double mac_length;          /* mean aerodynamic chord */
+    double mac_x;               /* nose tip to the MAC leading edge */
+    double mac_y;               /* MAC spanwise station from the root */
+    double body_radius;         /* body radius at the root mid-chord */
+    double x_root_le;
+    double x_root_te;
+} aero_fin_geometry;
+
+typedef struct {
+    double length;              /* nose tip to aft end */
+    double reference_diameter;
+    double reference_area;      /* pi d^2 / 4 */
+    double max_diameter;
+    aero_solid nose;
+    aero_body_geometry body[AERO_MAX_BODY];
+    aero_fin_geometry fin_sets[AERO_MAX_FIN_SETS];
+    bool has_boattail;          /* the last body component is a transition that shrinks aft */
+    size_t boattail_index;
+    double boattail_half_angle;
+} aero_geometry;
+
+/* Computes the derived geometry. The vehicle must pass aero_validate():
+ * returns AERO_E_INVALID otherwise. */
+aero_status aero_geometry_compute(const aero_vehicle *v, aero_geometry *out);
+
+/* Nose profile radius at x in [0, length] (clamped outside). */
+double aero_nose_radius(const aero_nose *nose, double x);
+
+/* The nose's solid properties, closed form where one exists (cone, ogives,
+ * ellipsoid, power and parabolic series, Haack volume), otherwise by numerical
+ * integration of the profile. */
+aero_status aero_nose_solid(const aero_nose *nose, aero_solid *out);
+
+/* The same by numerical integration of aero_nose_radius() for every shape;
+ * the cross-check of the closed forms. */
+aero_status aero_nose_solid_numeric(const aero_nose *nose, aero_solid *out);
+
+/* The body radius at station x (nose tip = 0); 0 outside the vehicle. */
+double aero_body_radius_at(const aero_vehicle *v, double x);
+
+#endif

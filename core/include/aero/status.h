@@ -1,0 +1,16 @@
+/* Status codes returned by every core function that can fail. */
+#ifndef AERO_STATUS_H
+#define AERO_STATUS_H
+
+typedef enum {
+    AERO_OK = 0,
+    AERO_E_ARG,        /* a NULL pointer or a zero-capacity output where one is needed */
+    AERO_E_INVALID,    /* the vehicle failed validation: see aero_validate() */
+    AERO_E_DEGENERATE, /* the geometry gives no usable answer (e.g. total CN_alpha <= 0) */
+    AERO_E_CAPACITY    /* an output array supplied by the caller is too small */
+} aero_status;
+
+/* A short stable name for the status ("ok", "invalid", ...). */
+const char *aero_status_name(aero_status s);
+
+#endif

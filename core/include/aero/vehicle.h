@@ -1,0 +1,97 @@
+/* The vehicle model: plain structs, SI units (metres, kilograms, radians).
+ * Positions are measured from the nose tip, aft positive. */
+#ifndef AERO_VEHICLE_H
+#define AERO_VEHICLE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#define AERO_MAX_BODY 32     /* body components (tubes and transitions) */
+#define AERO_MAX_FIN_SETS 8
+#define AERO_MAX_FINS 8      /* fins in one set */
+
+typedef enum {
+    AERO_NOSE_CONICAL,
+    AERO_NOSE_TANGENT_OGIVE,
+    AERO_NOSE_SECANT_OGIVE,   /* shape_parameter: ogive radius / tangent-ogive radius */
+    AERO_NOSE_ELLIPTICAL,
+    AERO_NOSE_PARABOLIC,      /* shape_parameter K in [0, 1], default 1 */
+    AERO_NOSE_POWER_SERIES,   /* shape_parameter n in (0, 1], default 0.5 */
+    AERO_NOSE_HAACK,          /* shape_parameter C in [0, 2/3], default 0 */
+    AERO_NOSE_VON_KARMAN,     /* Haack with C = 0 */
+    AERO_NOSE_LV_HAACK,       /* Haack with C = 1/3 */
+    AERO_NOSE_SHAPE_COUNT
+} aero_nose_shape;
+
+typedef struct {
+    aero_nose_shape shape;
+    bool has_shape_parameter;
+    double shape_parameter;
+    double length;
+    double diameter;          /* base diameter */
+} aero_nose;
+
+typedef enum { AERO_BODY_TUBE, AERO_BODY_TRANSITION } aero_body_type;
+
+typedef struct {
+    aero_body_type type;
+    double length;
+    double fore_diameter;     /* a tube has fore_diameter == aft_diameter */
+    double aft_diameter;
+} aero_body;
+
+typedef enum {
+    AERO_FIN_SQUARE,
+    AERO_FIN_ROUNDED,
+    AERO_FIN_AIRFOIL
+} aero_fin_section;
+
+typedef enum {
+    AERO_SWEEP_LENGTH,        /* sweep is the axial distance root LE to tip LE */
+    AERO_SWEEP_ANGLE          /* sweep is the leading-edge sweep angle */
+} aero_sweep_kind;
+
+typedef struct {
+    int count;                /* 1..AERO_MAX_FINS */
+    double root_chord;
+    double tip_chord;         /* 0 is a delta fin */
+    double span;              /* exposed semi-span s, root to tip */
+    aero_sweep_kind sweep_kind;
+    double sweep;             /* metres or radians, by sweep_kind */
+    bool has_thickness;
+    double thickness;
+    aero_fin_section cross_section;
+    double position;          /* nose tip to root leading edge */
+} aero_fin_set;
+
+typedef struct {
+    bool has_cg;
+    double cg;
+    bool has_cg_burnout;
+    double cg_burnout;
+    bool has_mass;
+    double mass;              /* kg */
+    bool has_pitch_inertia;
+    double pitch_inertia;     /* kg m^2 about the CG */
+} aero_mass;
+
+typedef struct {
+    aero_nose nose;
+    size_t n_body;
+    aero_body body[AERO_MAX_BODY];
+    size_t n_fin_sets;
+    aero_fin_set fin_sets[AERO_MAX_FIN_SETS];
+    bool has_reference_diameter;  /* default: the largest body diameter */
+    double reference_diameter;
+    aero_mass mass;
+} aero_vehicle;
+
+/* The stable name of a nose shape as used in the request ("tangent_ogive"). */
+const char *aero_nose_shape_name(aero_nose_shape s);
+/* The shape parameter in force: the given one, or the shape's default.
+ * Shapes without a parameter give 0. */
+double aero_nose_effective_parameter(const aero_nose *nose);
+/* True when the shape takes a shape_parameter. */
+bool aero_nose_has_parameter(aero_nose_shape s);
+
+#endif

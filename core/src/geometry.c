@@ -1,0 +1,118 @@
+/* Derived geometry: lengths, areas, fin planform parameters, solids. */
+#include <math.h>
+
+#include "aero/geometry.h"
+#include "aero/validate.h"
+
+#define PI 3.14159265358979323846
+
+/* A conical frustum (or cylinder) of length L with end radii r1 (fore), r2. */
+static aero_solid frustum(double L, double r1, double r2)
+{
+    aero_solid s;
+    s.volume = PI * L / 3.0 * (r1 * r1 + r1 * r2 + r2 * r2);
+    s.planform_area = L * (r1 + r2);
+    /* Trapezoid with parallel sides 2 r1 at 0 and 2 r2 at L. */
+    s.planform_centroid = L * (r1 + 2.0 * r2) / (3.0 * (r1 + r2));
+    return s;
+}
+
+/* Axial distance root LE to tip LE, from a length or a leading-edge angle. */
+static double sweep_length(const aero_fin_set *f)
+{
+    return f->sweep_kind == AERO_SWEEP_ANGLE ? f->span * tan(f->sweep) : f->sweep;
+}
+
+static void fin_geometry(const aero_vehicle *v, const aero_fin_set *f, aero_fin_geometry *g)
+{
+    double cr = f->root_chord, ct = f->tip_chord, s = f->span;
+    double xr = sweep_length(f);
+    double lam = ct / cr;
+    /* Axial offset of the tip mid-chord from the root mid-chord. */
+    double mid_offset = xr + 0.5 * ct - 0.5 * cr;
+    g->sweep_length = xr;
+    g->planform_area = 0.5 * (cr + ct) * s;
+    g->mid_chord_length = sqrt(s * s + mid_offset * mid_offset);
+    g->le_sweep = atan2(xr, s);
+    g->mid_chord_sweep = atan2(mid_offset, s);
+    g->aspect_ratio = 2.0 * s * s / g->planform_area;
+    g->taper_ratio = lam;
+    /* Mean aerodynamic chord of a trapezoid and its spanwise station. */
+    g->mac_length = 2.0 / 3.0 * cr * (1.0 + lam + lam * lam) / (1.0 + lam);
+    g->mac_y = s / 3.0 * (1.0 + 2.0 * lam) / (1.0 + lam);
+    g->mac_x = f->position + xr * g->mac_y / s;
+    g->x_root_le = f->position;
+    g->x_root_te = f->position + cr;
+    g->body_radius = aero_body_radius_at(v, f->position + 0.5 * cr);
+}
+
+double aero_body_radius_at(const aero_vehicle *v, double x)
+{
+    if (!v || !(x >= 0.0))
+        return 0.0;
+    if (x <= v->nose.length)
+        return aero_nose_radius(&v->nose, x);
+    double start = v->nose.length;
+    size_t n = v->n_body < AERO_MAX_BODY ? v->n_body : AERO_MAX_BODY;
+    for (size_t i = 0; i < n; ++i) {
+        const aero_body *b = &v->body[i];
+        double end = start + b->length;
+        if (x <= end) {
+            double t = (x - start) / b->length;
+            return 0.5 * (b->fore_diameter + t * (b->aft_diameter - b->fore_diameter));
+        }
+        start = end;
+    }
+    return 0.0;
+}
+
+/* The largest radius of the nose profile: the base, or the bulge of a
+ * secant ogive whose radius is below the tangent one. */
+static double nose_max_diameter(const aero_nose *n)
+{
+    double d = n->diameter;
+    if (n->shape == AERO_NOSE_SECANT_OGIVE) {
+        enum { SAMPLES = 256 };
+        for (int i = 1; i < SAMPLES; ++i)
+            d = fmax(d, 2.0 * aero_nose_radius(n, n->length * i / SAMPLES));
+    }
+    return d;
+}
+
+aero_status aero_geometry_compute(const aero_vehicle *v, aero_geometry *out)
+{
+    if (!v || !out)
+        return AERO_E_ARG;
+    size_t n_issues;
+    if (aero_validate(v, NULL, 0, &n_issues) != AERO_OK)
+        return AERO_E_INVALID;
+
+    aero_status st = aero_nose_solid(&v->nose, &out->nose);
+    if (st != AERO_OK)
+        return st;
+    double x = v->nose.length, dmax = nose_max_diameter(&v->nose);
+    for (size_t i = 0; i < v->n_body; ++i) {
+        const aero_body *b = &v->body[i];
+        aero_body_geometry *bg = &out->body[i];
+        bg->x_fore = x;
+        x += b->length;
+        bg->x_aft = x;
+        bg->solid = frustum(b->length, 0.5 * b->fore_diameter, 0.5 * b->aft_diameter);
+        bg->half_angle = atan((b->fore_diameter - b->aft_diameter) / (2.0 * b->length));
+        dmax = fmax(dmax, fmax(b->fore_diameter, b->aft_diameter));
+    }
+    out->length = x;
+    out->max_diameter = dmax;
+    out->reference_diameter = v->has_reference_diameter ? v->reference_diameter : dmax;
+    out->reference_area = 0.25 * PI * out->reference_diameter * out->reference_diameter;
+
+    const aero_body *last = &v->body[v->n_body - 1];
+    out->has_boattail = last->type == AERO_BODY_TRANSITION &&
+                        last->aft_diameter < last->fore_diameter;
+    out->boattail_index = v->n_body - 1;
+    out->boattail_half_angle = out->has_boattail ? out->body[v->n_body - 1].half_angle : 0.0;
+
+    for (size_t i = 0; i < v->n_fin_sets; ++i)
+        fin_geometry(v, &v->fin_sets[i], &out->fin_sets[i]);
+    return AERO_OK;
+}

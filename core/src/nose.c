@@ -1,0 +1,215 @@
+/* Nose profiles and their solid properties. */
+#include <math.h>
+
+#include "aero/geometry.h"
+#include "aero/vehicle.h"
+#include "quadrature.h"
+
+#define PI 3.14159265358979323846
+
+static const char *const SHAPE_NAMES[AERO_NOSE_SHAPE_COUNT] = {
+    [AERO_NOSE_CONICAL] = "conical",
+    [AERO_NOSE_TANGENT_OGIVE] = "tangent_ogive",
+    [AERO_NOSE_SECANT_OGIVE] = "secant_ogive",
+    [AERO_NOSE_ELLIPTICAL] = "elliptical",
+    [AERO_NOSE_PARABOLIC] = "parabolic",
+    [AERO_NOSE_POWER_SERIES] = "power_series",
+    [AERO_NOSE_HAACK] = "haack",
+    [AERO_NOSE_VON_KARMAN] = "von_karman",
+    [AERO_NOSE_LV_HAACK] = "lv_haack",
+};
+
+const char *aero_nose_shape_name(aero_nose_shape s)
+{
+    return (s >= 0 && s < AERO_NOSE_SHAPE_COUNT) ? SHAPE_NAMES[s] : "";
+}
+
+bool aero_nose_has_parameter(aero_nose_shape s)
+{
+    return s == AERO_NOSE_SECANT_OGIVE || s == AERO_NOSE_PARABOLIC ||
+           s == AERO_NOSE_POWER_SERIES || s == AERO_NOSE_HAACK;
+}
+
+double aero_nose_effective_parameter(const aero_nose *nose)
+{
+    switch (nose->shape) {
+    case AERO_NOSE_SECANT_OGIVE: return nose->has_shape_parameter ? nose->shape_parameter : 1.0;
+    case AERO_NOSE_PARABOLIC:    return nose->has_shape_parameter ? nose->shape_parameter : 1.0;
+    case AERO_NOSE_POWER_SERIES: return nose->has_shape_parameter ? nose->shape_parameter : 0.5;
+    case AERO_NOSE_HAACK:        return nose->has_shape_parameter ? nose->shape_parameter : 0.0;
+    case AERO_NOSE_LV_HAACK:     return 1.0 / 3.0;
+    default:                     return 0.0;
+    }
+}
+
+/* A circular-arc (ogive) profile: the circle of radius rho through the tip
+ * (0, 0) and the base (L, R), centred below the chord. rho = (L^2 + R^2)/(2R)
+ * is the tangent ogive; the secant ogive scales it by shape_parameter. */
+typedef struct { double xc, yc, rho; } arc;
+
+static arc ogive_arc(const aero_nose *nose)
+{
+    double L = nose->length, R = 0.5 * nose->diameter;
+    double c2 = L * L + R * R, c = sqrt(c2);
+    double rho = c2 / (2.0 * R);
+    if (nose->shape == AERO_NOSE_SECANT_OGIVE)
+        rho *= aero_nose_effective_parameter(nose);
+    double h = sqrt(fmax(rho * rho - 0.25 * c2, 0.0));
+    arc a = {0.5 * L + h * R / c, 0.5 * R - h * L / c, rho};
+    return a;
+}
+
+static double arc_radius(const arc *a, double x)
+{
+    double u = x - a->xc;
+    return a->yc + sqrt(fmax(a->rho * a->rho - u * u, 0.0));
+}
+
+static double haack_radius(double R, double xi, double C)
+{
+    double th = acos(1.0 - 2.0 * xi);
+    double v = th - 0.5 * sin(2.0 * th) + C * pow(sin(th), 3.0);
+    return R / sqrt(PI) * sqrt(fmax(v, 0.0));
+}
+
+double aero_nose_radius(const aero_nose *nose, double x)
+{
+    double L = nose->length, R = 0.5 * nose->diameter;
+    double xi = fmin(fmax(x / L, 0.0), 1.0);
+    double p = aero_nose_effective_parameter(nose);
+    switch (nose->shape) {
+    case AERO_NOSE_CONICAL:
+        return R * xi;
+    case AERO_NOSE_TANGENT_OGIVE:
+    case AERO_NOSE_SECANT_OGIVE: {
+        arc a = ogive_arc(nose);
+        return fmax(arc_radius(&a, xi * L), 0.0);
+    }
+    case AERO_NOSE_ELLIPTICAL:
+        return R * sqrt(fmax(1.0 - (1.0 - xi) * (1.0 - xi), 0.0));
+    case AERO_NOSE_PARABOLIC:
+        return R * (2.0 * xi - p * xi * xi) / (2.0 - p);
+    case AERO_NOSE_POWER_SERIES:
+        return R * pow(xi, p);
+    case AERO_NOSE_HAACK:
+    case AERO_NOSE_VON_KARMAN:
+    case AERO_NOSE_LV_HAACK:
+        return haack_radius(R, xi, p);
+    default:
+        return 0.0;
+    }
+}
+
+/* Integrands of the numerical path. */
+static double r_of_x(double x, const void *ctx) { return aero_nose_radius(ctx, x); }
+static double r2_of_x(double x, const void *ctx)
+{
+    double r = aero_nose_radius(ctx, x);
+    return r * r;
+}
+static double rx_of_x(double x, const void *ctx) { return aero_nose_radius(ctx, x) * x; }
+
+/* Haack integrands in th, x = L (1 - cos th) / 2, dx = L/2 sin th dth. */
+static double haack_r_dth(double th, const void *ctx)
+{
+    const aero_nose *n = ctx;
+    double x = 0.5 * n->length * (1.0 - cos(th));
+    return aero_nose_radius(n, x) * 0.5 * n->length * sin(th);
+}
+static double haack_rx_dth(double th, const void *ctx)
+{
+    const aero_nose *n = ctx;
+    double x = 0.5 * n->length * (1.0 - cos(th));
+    return aero_nose_radius(n, x) * x * 0.5 * n->length * sin(th);
+}
+
+static aero_status solid_from_moments(double volume, double int_r, double int_rx,
+                                      aero_solid *out)
+{
+    out->volume = volume;
+    out->planform_area = 2.0 * int_r;
+    out->planform_centroid = int_rx / int_r;
+    return AERO_OK;
+}
+
+aero_status aero_nose_solid_numeric(const aero_nose *nose, aero_solid *out)
+{
+    if (!nose || !out || !(nose->length > 0.0) || !(nose->diameter > 0.0))
+        return AERO_E_ARG;
+    double L = nose->length, R = 0.5 * nose->diameter;
+    double tol = 1e-13;
+    double v = PI * aero_integrate(r2_of_x, nose, 0.0, L, tol * R * R * L);
+    double ir = aero_integrate(r_of_x, nose, 0.0, L, tol * R * L);
+    double irx = aero_integrate(rx_of_x, nose, 0.0, L, tol * R * L * L);
+    return solid_from_moments(v, ir, irx, out);
+}
+
+/* Antiderivatives for the arc in u = x - xc. */
+static double f_sqrt(double u, double rho)   /* integral of sqrt(rho^2 - u^2) */
+{
+    double s = sqrt(fmax(rho * rho - u * u, 0.0));
+    double q = fmin(fmax(u / rho, -1.0), 1.0);
+    return 0.5 * (u * s + rho * rho * asin(q));
+}
+static double f_usqrt(double u, double rho)  /* integral of u sqrt(rho^2 - u^2) */
+{
+    double s2 = fmax(rho * rho - u * u, 0.0);
+    return -s2 * sqrt(s2) / 3.0;
+}
+
+static aero_status ogive_solid(const aero_nose *nose, aero_solid *out)
+{
+    arc a = ogive_arc(nose);
+    double L = nose->length, u0 = -a.xc, u1 = L - a.xc;
+    double is = f_sqrt(u1, a.rho) - f_sqrt(u0, a.rho);
+    double ir = a.yc * L + is;
+    double ir2 = (a.yc * a.yc + a.rho * a.rho) * L - (u1 * u1 * u1 - u0 * u0 * u0) / 3.0 +
+                 2.0 * a.yc * is;
+    double irx = a.yc * 0.5 * L * L + a.xc * is + (f_usqrt(u1, a.rho) - f_usqrt(u0, a.rho));
+    return solid_from_moments(PI * ir2, ir, irx, out);
+}
+
+aero_status aero_nose_solid(const aero_nose *nose, aero_solid *out)
+{
+    if (!nose || !out || !(nose->length > 0.0) || !(nose->diameter > 0.0))
+        return AERO_E_ARG;
+    double L = nose->length, R = 0.5 * nose->diameter;
+    double p = aero_nose_effective_parameter(nose);
+    switch (nose->shape) {
+    case AERO_NOSE_CONICAL:
+        return solid_from_moments(PI * R * R * L / 3.0, 0.5 * R * L, R * L * L / 3.0, out);
+    case AERO_NOSE_TANGENT_OGIVE:
+    case AERO_NOSE_SECANT_OGIVE:
+        return ogive_solid(nose, out);
+    case AERO_NOSE_ELLIPTICAL:
+        /* Half prolate spheroid: V = 2/3 pi R^2 L; the quarter-ellipse area
+         * pi R L / 4 has its moment R L^2 (pi/4 - 1/3) about the tip. */
+        return solid_from_moments(2.0 / 3.0 * PI * R * R * L, 0.25 * PI * R * L,
+                                  R * L * L * (0.25 * PI - 1.0 / 3.0), out);
+    case AERO_NOSE_PARABOLIC: {
+        /* r = R (2 xi - K xi^2) / (2 - K): polynomial moments. */
+        double k = 2.0 - p;
+        double ir = R * L * (1.0 - p / 3.0) / k;
+        double irx = R * L * L * (2.0 / 3.0 - p / 4.0) / k;
+        double ir2 = R * R * L * (4.0 / 3.0 - p + p * p / 5.0) / (k * k);
+        return solid_from_moments(PI * ir2, ir, irx, out);
+    }
+    case AERO_NOSE_POWER_SERIES:
+        /* r = R xi^n. */
+        return solid_from_moments(PI * R * R * L / (2.0 * p + 1.0), R * L / (p + 1.0),
+                                  R * L * L / (p + 2.0), out);
+    case AERO_NOSE_HAACK:
+    case AERO_NOSE_VON_KARMAN:
+    case AERO_NOSE_LV_HAACK: {
+        /* Volume in closed form: with x = L (1 - cos th)/2 the integral of
+         * th - sin 2th / 2 + C sin^3 th against sin th over [0, pi] is
+         * pi + 3 pi C / 8, so V = pi R^2 L (1 + 3C/8) / 2. The planform has no
+         * closed form: integrate in th, where the profile is smooth. */
+        double ir = aero_integrate(haack_r_dth, nose, 0.0, PI, 1e-13 * R * L);
+        double irx = aero_integrate(haack_rx_dth, nose, 0.0, PI, 1e-13 * R * L * L);
+        return solid_from_moments(0.5 * PI * R * R * L * (1.0 + 3.0 * p / 8.0), ir, irx, out);
+    }
+    default:
+        return AERO_E_ARG;
+    }
+}

@@ -1,0 +1,32 @@
+# The daemon and command line. The JSON and API code is a static library so
+# that the unit tests link the same objects as the binary.
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd)
+find_package(Threads REQUIRED)
+
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+  OUTPUT_VARIABLE AEROD_BUILD_ID OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT AEROD_BUILD_ID)
+  set(AEROD_BUILD_ID "unknown")
+endif()
+configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
+
+add_library(aerod_api STATIC
+  src/outbuf.c
+  src/jw.c
+  src/units.c
+  src/errors.c
+  src/json_lex.c
+  src/json_walk.c
+  src/json_in.c
+  src/vehicle_errors.c
+  src/json_out.c
+  src/api.c)
+target_include_directories(aerod_api PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(aerod_api PUBLIC aero_core_static PkgConfig::CJSON PRIVATE aerod_warnings)
+
+# The HTTP layer's files (serve.c, http_*.c).
+file(GLOB AEROD_HTTP_SOURCES CONFIGURE_DEPENDS src/serve.c src/http_*.c)
+add_executable(aerod src/main.c ${AEROD_HTTP_SOURCES})
+target_link_libraries(aerod PRIVATE aerod_api PkgConfig::MHD Threads::Threads aerod_warnings)
+install(TARGETS aerod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

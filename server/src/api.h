@@ -1,0 +1,39 @@
+/* The API of aerod independent of transport: one JSON request body in, one
+ * JSON reply and an HTTP status out. The CLI and the HTTP daemon both call
+ * these, so `aerod analyze FILE` prints exactly what POST /v1/analyze returns. */
+#ifndef AEROD_API_H
+#define AEROD_API_H
+
+#include <stddef.h>
+#include "outbuf.h"
+
+typedef enum {
+    AEROD_ROUTE_ANALYZE,   /* POST /v1/analyze */
+    AEROD_ROUTE_VALIDATE   /* POST /v1/validate */
+} aerod_route;
+
+typedef struct {
+    size_t max_mach_points;   /* longest Mach sweep accepted */
+    size_t max_alpha_points;  /* longest angle-of-attack sweep accepted */
+} aerod_api_limits;
+
+/* Defaults for the limits above. */
+aerod_api_limits aerod_api_default_limits(void);
+
+/* Handles one request body (need not be NUL-terminated). Writes the reply JSON
+ * into out and returns the HTTP status: 200, or 400 for any bad input (syntax,
+ * schema, range, or a physically inconsistent vehicle; the body is the error
+ * document), or 500 (out is incomplete: out of memory or over out->limit). */
+int aerod_api_handle(aerod_route route, const aerod_api_limits *limits,
+                     const char *body, size_t len, aerod_outbuf *out);
+
+/* Writes a JSON error document {"error": {...}, "errors": [...]} with a single
+ * error, for errors found by the transport (413, 415, 404, ...). pointer may
+ * be "" for the whole document. */
+void aerod_api_error(aerod_outbuf *out, const char *code, const char *message,
+                     const char *pointer);
+
+/* The body of GET /v1/version. */
+void aerod_api_version(aerod_outbuf *out);
+
+#endif

@@ -1,0 +1,21 @@
+#include "errors.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+bool aerod_errors_add(aerod_errors *errs, const char *code, const char *rule,
+                      const char *pointer, const char *fmt, ...)
+{
+    errs->total++;
+    if (errs->n >= AEROD_MAX_ERRORS)
+        return false;
+    aerod_error *e = &errs->e[errs->n++];
+    e->code = code;
+    e->rule = rule;
+    snprintf(e->pointer, sizeof e->pointer, "%s", pointer);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->message, sizeof e->message, fmt, ap);
+    va_end(ap);
+    return errs->n < AEROD_MAX_ERRORS;
+}

@@ -1,0 +1,384 @@
+/* The request format of DESIGN.md's contract core, read strictly. */
+#include "json_in.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "aero/validate.h"
+#include "json_lex.h"
+#include "json_walk.h"
+#include "vehicle_errors.h"
+
+#define N(a) (sizeof(a) / sizeof((a)[0]))
+#define PI 3.14159265358979323846
+
+/* Upper bound of any length: far past any rocket, but keeps every product
+ * of lengths finite. */
+#define MAX_LENGTH 1e4
+
+static const char *const NOSE_SHAPES[] = {
+    "conical", "tangent_ogive", "secant_ogive", "elliptical", "parabolic",
+    "power_series", "haack", "von_karman", "lv_haack",
+};
+static const aero_nose_shape NOSE_SHAPE_VALUES[] = {
+    AERO_NOSE_CONICAL, AERO_NOSE_TANGENT_OGIVE, AERO_NOSE_SECANT_OGIVE,
+    AERO_NOSE_ELLIPTICAL, AERO_NOSE_PARABOLIC, AERO_NOSE_POWER_SERIES,
+    AERO_NOSE_HAACK, AERO_NOSE_VON_KARMAN, AERO_NOSE_LV_HAACK,
+};
+
+/* Named surface finishes and their equivalent sand-grain roughness heights
+ * (S. Niskanen, OpenRocket technical documentation, table 3.2). */
+static const char *const FINISHES[] = {"polished", "smooth_paint", "paint", "unfinished", "rough"};
+static const double FINISH_ROUGHNESS[] = {2e-6, 20e-6, 60e-6, 150e-6, 500e-6};
+
+/* A length in the request's unit, converted to metres. Lengths are >= 0 at
+ * the edge; the core decides which must be > 0 and reports those. */
+static bool length(walk *w, const cJSON *item, const char *key, bool required,
+                   const aerod_unit *u, double *out)
+{
+    double v;
+    if (!walk_number(w, item, key, required, -MAX_LENGTH / u->metres, MAX_LENGTH / u->metres, &v))
+        return false;
+    *out = v * u->metres;
+    return true;
+}
+
+static void read_nose(walk *w, const cJSON *obj, const aerod_unit *u, aero_nose *n)
+{
+    static const char *const K[] = {"shape", "shape_parameter", "length", "diameter"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    size_t shape;
+    if (walk_enum(w, f[0], "shape", true, NOSE_SHAPES, N(NOSE_SHAPES), &shape))
+        n->shape = NOSE_SHAPE_VALUES[shape];
+    n->has_shape_parameter = walk_number(w, f[1], "shape_parameter", false, -1e6, 1e6,
+                                         &n->shape_parameter);
+    length(w, f[2], "length", true, u, &n->length);
+    length(w, f[3], "diameter", true, u, &n->diameter);
+}
+
+static void read_body(walk *w, const cJSON *obj, const aerod_unit *u, aero_body *b)
+{
+    static const char *const K[] = {"type", "length", "diameter", "fore_diameter", "aft_diameter"};
+    static const char *const TYPES[] = {"tube", "transition"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    size_t type;
+    if (!walk_enum(w, f[0], "type", true, TYPES, N(TYPES), &type))
+        return;
+    length(w, f[1], "length", true, u, &b->length);
+    bool tube = type == 0;
+    b->type = tube ? AERO_BODY_TUBE : AERO_BODY_TRANSITION;
+    /* A tube has one diameter, a transition two: the other keys are errors. */
+    const char *extra[3] = {NULL, NULL, NULL};
+    if (tube) {
+        length(w, f[2], "diameter", true, u, &b->fore_diameter);
+        b->aft_diameter = b->fore_diameter;
+        extra[0] = f[3] ? "fore_diameter" : NULL;
+        extra[1] = f[4] ? "aft_diameter" : NULL;
+    } else {
+        length(w, f[3], "fore_diameter", true, u, &b->fore_diameter);
+        length(w, f[4], "aft_diameter", true, u, &b->aft_diameter);
+        extra[0] = f[2] ? "diameter" : NULL;
+    }
+    for (size_t i = 0; i < 3; ++i) {
+        if (!extra[i])
+            continue;
+        size_t saved = walk_push_key(w, extra[i]);
+        walk_error(w, "unknown_field", "is not a field of a %s", TYPES[type]);
+        walk_pop(w, saved);
+    }
+}
+
+static void read_fin_set(walk *w, const cJSON *obj, const aerod_unit *u, aero_fin_set *fs)
+{
+    static const char *const K[] = {"count", "root_chord", "tip_chord", "span", "sweep_length",
+                                    "sweep_angle_deg", "thickness", "position", "cross_section"};
+    static const char *const SECTIONS[] = {"square", "rounded", "airfoil"};
+    static const aero_fin_section SECTION_VALUES[] = {AERO_FIN_SQUARE, AERO_FIN_ROUNDED,
+                                                      AERO_FIN_AIRFOIL};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    long count;
+    if (walk_int(w, f[0], "count", true, 1, AERO_MAX_FINS, &count))
+        fs->count = (int)count;
+    length(w, f[1], "root_chord", true, u, &fs->root_chord);
+    length(w, f[2], "tip_chord", true, u, &fs->tip_chord);
+    length(w, f[3], "span", true, u, &fs->span);
+    if (f[4] && f[5]) {
+        size_t saved = walk_push_key(w, "sweep_angle_deg");
+        walk_error(w, "conflicting_fields", "give sweep_length or sweep_angle_deg, not both");
+        walk_pop(w, saved);
+    } else if (f[5]) {
+        double deg;
+        fs->sweep_kind = AERO_SWEEP_ANGLE;
+        if (walk_number(w, f[5], "sweep_angle_deg", true, -89.0, 89.0, &deg))
+            fs->sweep = deg * PI / 180.0;
+    } else {
+        fs->sweep_kind = AERO_SWEEP_LENGTH;
+        fs->sweep = 0.0;   /* no sweep given: the tip LE is above the root LE */
+        length(w, f[4], "sweep_length", false, u, &fs->sweep);
+    }
+    fs->has_thickness = length(w, f[6], "thickness", false, u, &fs->thickness);
+    length(w, f[7], "position", true, u, &fs->position);
+    size_t sec = 0;
+    fs->cross_section = AERO_FIN_SQUARE;
+    if (walk_enum(w, f[8], "cross_section", false, SECTIONS, N(SECTIONS), &sec))
+        fs->cross_section = SECTION_VALUES[sec];
+}
+
+static void read_mass(walk *w, const cJSON *obj, const aerod_unit *u, aero_mass *m)
+{
+    static const char *const K[] = {"cg", "cg_burnout", "mass", "pitch_inertia"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    m->has_cg = length(w, f[0], "cg", false, u, &m->cg);
+    m->has_cg_burnout = length(w, f[1], "cg_burnout", false, u, &m->cg_burnout);
+    m->has_mass = walk_number(w, f[2], "mass", false, -1e9, 1e9, &m->mass);
+    m->has_pitch_inertia = walk_number(w, f[3], "pitch_inertia", false, -1e12, 1e12,
+                                       &m->pitch_inertia);
+}
+
+static void read_surface(walk *w, const cJSON *obj, const aerod_unit *u, aerod_request *r)
+{
+    static const char *const K[] = {"finish", "roughness"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    size_t fin;
+    if (f[0] && f[1]) {
+        size_t saved = walk_push_key(w, "roughness");
+        walk_error(w, "conflicting_fields", "give finish or roughness, not both");
+        walk_pop(w, saved);
+    } else if (walk_enum(w, f[0], "finish", false, FINISHES, N(FINISHES), &fin)) {
+        snprintf(r->finish, sizeof r->finish, "%s", FINISHES[fin]);
+        r->roughness = FINISH_ROUGHNESS[fin];
+        r->has_roughness = true;
+    } else if (f[1]) {
+        r->has_roughness = walk_number(w, f[1], "roughness", false, 0.0, 0.01 / u->metres,
+                                       &r->roughness);
+        r->roughness *= u->metres;
+    }
+}
+
+/* An array of components, each read by one function. */
+typedef void (*item_reader)(walk *, const cJSON *, const aerod_unit *, void *item);
+
+static size_t read_list(walk *w, const cJSON *arr, const char *key, size_t max,
+                        const aerod_unit *u, item_reader rd, void *items, size_t item_size)
+{
+    size_t saved = walk_push_key(w, key);
+    size_t n = 0;
+    if (!cJSON_IsArray(arr)) {
+        walk_error(w, "wrong_type", "must be an array (got %s)", walk_type_name(arr));
+    } else {
+        int size = cJSON_GetArraySize(arr);
+        if (size < 1 || (size_t)size > max) {
+            walk_error(w, "out_of_range", "must hold 1 to %zu entries (got %d)", max, size);
+        } else {
+            for (const cJSON *it = arr->child; it; it = it->next, ++n) {
+                size_t s2 = walk_push_index(w, n);
+                rd(w, it, u, (char *)items + n * item_size);
+                walk_pop(w, s2);
+            }
+        }
+    }
+    walk_pop(w, saved);
+    return n;
+}
+
+static void rd_body(walk *w, const cJSON *o, const aerod_unit *u, void *it) { read_body(w, o, u, it); }
+static void rd_fins(walk *w, const cJSON *o, const aerod_unit *u, void *it) { read_fin_set(w, o, u, it); }
+
+static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
+{
+    static const char *const K[] = {"name", "units", "reference_diameter", "nose", "body",
+                                    "fin_sets", "mass", "surface"};
+    static const char *const UNITS[] = {"m", "cm", "mm", "in", "ft"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    aero_vehicle *v = &r->vehicle;
+    const char *name;
+    if (walk_string(w, f[0], "name", false, AEROD_MAX_NAME, &name))
+        snprintf(r->name, sizeof r->name, "%s", name);
+    size_t unit;
+    r->unit = aerod_unit_default();
+    if (walk_enum(w, f[1], "units", false, UNITS, N(UNITS), &unit))
+        r->unit = aerod_unit_find(UNITS[unit]);
+    const aerod_unit *u = r->unit;
+    v->has_reference_diameter = length(w, f[2], "reference_diameter", false, u,
+                                       &v->reference_diameter);
+    if (f[3]) {
+        size_t saved = walk_push_key(w, "nose");
+        read_nose(w, f[3], u, &v->nose);
+        walk_pop(w, saved);
+    } else {
+        walk_missing(w, "nose");
+    }
+    if (f[4])
+        v->n_body = read_list(w, f[4], "body", AERO_MAX_BODY, u, rd_body, v->body, sizeof v->body[0]);
+    else
+        walk_missing(w, "body");
+    if (f[5])
+        v->n_fin_sets = read_list(w, f[5], "fin_sets", AERO_MAX_FIN_SETS, u, rd_fins, v->fin_sets,
+                                  sizeof v->fin_sets[0]);
+    else
+        walk_missing(w, "fin_sets");
+    if (f[6]) {
+        size_t saved = walk_push_key(w, "mass");
+        read_mass(w, f[6], u, &v->mass);
+        walk_pop(w, saved);
+    }
+    if (f[7]) {
+        size_t saved = walk_push_key(w, "surface");
+        read_surface(w, f[7], u, r);
+        walk_pop(w, saved);
+    }
+}
+
+/* A sweep: a list of numbers, or a range {from, to, step}. */
+static size_t read_sweep(walk *w, const cJSON *item, const char *key, double lo, double hi,
+                         size_t limit, double *out)
+{
+    size_t saved = walk_push_key(w, key);
+    size_t n = 0;
+    if (cJSON_IsArray(item)) {
+        int size = cJSON_GetArraySize(item);
+        if (size < 1 || (size_t)size > limit) {
+            walk_error(w, size < 1 ? "out_of_range" : "too_many_points",
+                       "must hold 1 to %zu values (got %d)", limit, size);
+        } else {
+            for (const cJSON *it = item->child; it; it = it->next, ++n) {
+                char idx[24];
+                snprintf(idx, sizeof idx, "%zu", n);
+                walk_number(w, it, idx, true, lo, hi, &out[n]);
+            }
+        }
+    } else if (cJSON_IsObject(item)) {
+        static const char *const K[] = {"from", "to", "step"};
+        const cJSON *f[N(K)];
+        double from = 0, to = 0, step = 0;
+        walk_object(w, item, K, N(K), f);
+        bool ok = walk_number(w, f[0], "from", true, lo, hi, &from);
+        ok &= walk_number(w, f[1], "to", true, lo, hi, &to);
+        ok &= walk_number(w, f[2], "step", true, 0.0, hi - lo, &step);
+        if (ok && !(step > 0.0)) {
+            size_t s2 = walk_push_key(w, "step");
+            walk_error(w, "out_of_range", "must be greater than zero");
+            walk_pop(w, s2);
+        } else if (ok && to < from) {
+            size_t s2 = walk_push_key(w, "to");
+            walk_error(w, "out_of_range", "must not be less than from (%g)", from);
+            walk_pop(w, s2);
+        } else if (ok) {
+            /* The end point counts when it is a whole number of steps away,
+             * to rounding: 0.1 .. 2.0 by 0.1 is 20 points. */
+            double count = floor((to - from) / step + 1e-9) + 1.0;
+            if (count > (double)limit) {
+                walk_error(w, "too_many_points", "the range gives %.0f points; at most %zu allowed",
+                           count, limit);
+            } else {
+                n = (size_t)count;
+                for (size_t i = 0; i < n; ++i)
+                    out[i] = fmin(from + step * (double)i, to);
+            }
+        }
+    } else {
+        walk_error(w, "wrong_type", "must be an array of numbers or a {from, to, step} range (got %s)",
+                   walk_type_name(item));
+    }
+    walk_pop(w, saved);
+    return n;
+}
+
+static void read_conditions(walk *w, const cJSON *obj, const aerod_api_limits *lim,
+                            aerod_request *r)
+{
+    static const char *const K[] = {"mach", "alpha_deg", "altitude", "power"};
+    static const char *const POWER[] = {"off", "on"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    /* Mach 0 to 10: the paper's tables stop at Mach 6 and the daemon warns
+     * past the data; beyond 10 the model (no real-gas effects) is meaningless. */
+    if (f[0])
+        r->n_mach = read_sweep(w, f[0], "mach", 0.0, 10.0, lim->max_mach_points, r->mach);
+    if (f[1])
+        r->n_alpha = read_sweep(w, f[1], "alpha_deg", -90.0, 90.0, lim->max_alpha_points,
+                                r->alpha_deg);
+    /* The 1976 standard atmosphere is defined here from -500 m up to 47 km. */
+    walk_number(w, f[2], "altitude", false, -500.0, 47000.0, &r->altitude);
+    size_t p;
+    if (walk_enum(w, f[3], "power", false, POWER, N(POWER), &p))
+        r->power = p ? AEROD_POWER_ON : AEROD_POWER_OFF;
+}
+
+static void read_launch(walk *w, const cJSON *obj, aerod_request *r)
+{
+    static const char *const K[] = {"wind_speed", "rail_exit_speed"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    r->has_wind_speed = walk_number(w, f[0], "wind_speed", false, 0.0, 100.0, &r->wind_speed);
+    r->has_rail_exit_speed = walk_number(w, f[1], "rail_exit_speed", false, 0.0, 3000.0,
+                                         &r->rail_exit_speed);
+}
+
+bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
+                         aerod_request *req, aerod_errors *errs)
+{
+    memset(req, 0, sizeof *req);
+    errs->n = errs->total = 0;
+    req->unit = aerod_unit_default();
+
+    size_t at = 0;
+    const char *lex = aerod_json_lex_check(text, len, &at);
+    if (lex) {
+        aerod_errors_add(errs, "invalid_json", NULL, "", "%s at byte %zu", lex, at);
+        return false;
+    }
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
+    if (!root) {
+        size_t off = end && end >= text ? (size_t)(end - text) : 0;
+        aerod_errors_add(errs, "invalid_json", NULL, "", "malformed JSON near byte %zu", off);
+        return false;
+    }
+    walk w;
+    walk_init(&w, errs);
+    static const char *const K[] = {"vehicle", "conditions", "launch"};
+    const cJSON *f[N(K)];
+    if (walk_object(&w, root, K, N(K), f)) {
+        size_t saved;
+        if (f[0]) {
+            saved = walk_push_key(&w, "vehicle");
+            read_vehicle(&w, f[0], req);
+            walk_pop(&w, saved);
+        } else {
+            walk_missing(&w, "vehicle");
+        }
+        if (f[1]) {
+            saved = walk_push_key(&w, "conditions");
+            read_conditions(&w, f[1], limits, req);
+            walk_pop(&w, saved);
+        }
+        if (f[2]) {
+            saved = walk_push_key(&w, "launch");
+            read_launch(&w, f[2], req);
+            walk_pop(&w, saved);
+        }
+    }
+    cJSON_Delete(root);
+    if (errs->total)
+        return false;
+    /* Shape and types are right: now the physics' own rules. */
+    aerod_vehicle_errors(req, errs);
+    return errs->total == 0;
+}

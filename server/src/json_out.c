@@ -1,0 +1,222 @@
+#include "json_out.h"
+
+#include <stdio.h>
+
+#define PI 3.14159265358979323846
+#define DEG(x) ((x) * 180.0 / PI)
+
+/* Lengths, areas and volumes in the request's unit. */
+static double L1(const aerod_request *r, double m) { return m / r->unit->metres; }
+static double L2(const aerod_request *r, double m2) { return m2 / (r->unit->metres * r->unit->metres); }
+static double L3(const aerod_request *r, double m3)
+{
+    double u = r->unit->metres;
+    return m3 / (u * u * u);
+}
+
+static void write_solid(jw *w, const aerod_request *r, const aero_solid *s)
+{
+    jw_knumber(w, "volume", L3(r, s->volume));
+    jw_knumber(w, "planform_area", L2(r, s->planform_area));
+    jw_knumber(w, "planform_centroid", L1(r, s->planform_centroid));
+}
+
+static void write_nose(jw *w, const aerod_request *r, const aero_geometry *g)
+{
+    const aero_nose *n = &r->vehicle.nose;
+    jw_key(w, "nose");
+    jw_object(w);
+    jw_kstring(w, "shape", aero_nose_shape_name(n->shape));
+    if (aero_nose_has_parameter(n->shape) || n->shape == AERO_NOSE_LV_HAACK)
+        jw_knumber(w, "shape_parameter", aero_nose_effective_parameter(n));
+    jw_knumber(w, "length", L1(r, n->length));
+    jw_knumber(w, "diameter", L1(r, n->diameter));
+    jw_knumber(w, "fineness", n->length / n->diameter);
+    write_solid(w, r, &g->nose);
+    jw_object_end(w);
+}
+
+static void write_body(jw *w, const aerod_request *r, const aero_geometry *g)
+{
+    jw_key(w, "body");
+    jw_array(w);
+    for (size_t i = 0; i < r->vehicle.n_body; ++i) {
+        const aero_body *b = &r->vehicle.body[i];
+        const aero_body_geometry *bg = &g->body[i];
+        jw_object(w);
+        jw_kstring(w, "type", b->type == AERO_BODY_TUBE ? "tube" : "transition");
+        jw_knumber(w, "x_fore", L1(r, bg->x_fore));
+        jw_knumber(w, "x_aft", L1(r, bg->x_aft));
+        jw_knumber(w, "fore_diameter", L1(r, b->fore_diameter));
+        jw_knumber(w, "aft_diameter", L1(r, b->aft_diameter));
+        write_solid(w, r, &bg->solid);
+        if (b->type == AERO_BODY_TRANSITION)
+            jw_knumber(w, "half_angle_deg", DEG(bg->half_angle));
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+}
+
+static void write_fin_sets(jw *w, const aerod_request *r, const aero_geometry *g)
+{
+    jw_key(w, "fin_sets");
+    jw_array(w);
+    for (size_t i = 0; i < r->vehicle.n_fin_sets; ++i) {
+        const aero_fin_geometry *f = &g->fin_sets[i];
+        jw_object(w);
+        jw_knumber(w, "planform_area", L2(r, f->planform_area));
+        jw_knumber(w, "mid_chord_length", L1(r, f->mid_chord_length));
+        jw_knumber(w, "sweep_length", L1(r, f->sweep_length));
+        jw_knumber(w, "le_sweep_deg", DEG(f->le_sweep));
+        jw_knumber(w, "mid_chord_sweep_deg", DEG(f->mid_chord_sweep));
+        jw_knumber(w, "aspect_ratio", f->aspect_ratio);
+        jw_knumber(w, "taper_ratio", f->taper_ratio);
+        jw_knumber(w, "mac_length", L1(r, f->mac_length));
+        jw_knumber(w, "mac_x", L1(r, f->mac_x));
+        jw_knumber(w, "mac_y", L1(r, f->mac_y));
+        jw_knumber(w, "body_radius", L1(r, f->body_radius));
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+}
+
+void aerod_write_vehicle(jw *w, const aerod_request *r, const aero_geometry *g)
+{
+    jw_kstring(w, "units", r->unit->name);
+    jw_key(w, "vehicle");
+    jw_object(w);
+    if (r->name[0])
+        jw_kstring(w, "name", r->name);
+    jw_knumber(w, "length", L1(r, g->length));
+    jw_knumber(w, "reference_diameter", L1(r, g->reference_diameter));
+    jw_knumber(w, "reference_area", L2(r, g->reference_area));
+    jw_knumber(w, "max_diameter", L1(r, g->max_diameter));
+    jw_knumber(w, "length_calibers", g->length / g->reference_diameter);
+    write_nose(w, r, g);
+    write_body(w, r, g);
+    write_fin_sets(w, r, g);
+    if (g->has_boattail) {
+        jw_key(w, "boattail");
+        jw_object(w);
+        jw_kint(w, "body_index", (long long)g->boattail_index);
+        jw_knumber(w, "half_angle_deg", DEG(g->boattail_half_angle));
+        jw_object_end(w);
+    }
+    jw_object_end(w);
+}
+
+/* "nose", "transitions[0]", "boattail", "fin_sets[1]". */
+static void component_name(const aero_component_result *c, char *buf, size_t cap)
+{
+    switch (c->kind) {
+    case AERO_COMP_NOSE: snprintf(buf, cap, "nose"); break;
+    case AERO_COMP_TRANSITION: snprintf(buf, cap, "transitions[%zu]", c->index); break;
+    case AERO_COMP_BOATTAIL: snprintf(buf, cap, "boattail"); break;
+    case AERO_COMP_FIN_SET: snprintf(buf, cap, "fin_sets[%zu]", c->index); break;
+    }
+}
+
+static void write_margin(jw *w, const char *calibers_key, const char *percent_key,
+                         const aero_margin *m)
+{
+    if (!m->valid)
+        return;
+    jw_knumber(w, calibers_key, m->calibers);
+    jw_knumber(w, percent_key, m->percent_length);
+}
+
+void aerod_write_barrowman(jw *w, const aerod_request *r, const aero_geometry *g,
+                           const aero_barrowman_result *b)
+{
+    jw_key(w, "barrowman");
+    jw_object(w);
+    jw_knumber(w, "cn_alpha", b->cn_alpha);
+    jw_knumber(w, "cp", L1(r, b->cp));
+    jw_knumber(w, "cp_calibers", b->cp_calibers);
+    write_margin(w, "static_margin_calibers", "static_margin_percent", &b->margin);
+    write_margin(w, "static_margin_burnout_calibers", "static_margin_burnout_percent",
+                 &b->margin_burnout);
+    jw_key(w, "components");
+    jw_array(w);
+    for (size_t i = 0; i < b->n_components; ++i) {
+        const aero_component_result *c = &b->components[i];
+        char name[32];
+        component_name(c, name, sizeof name);
+        jw_object(w);
+        jw_kstring(w, "name", name);
+        jw_knumber(w, "cn_alpha", c->cn_alpha);
+        jw_knumber(w, "cp", L1(r, c->cp));
+        jw_knumber(w, "cp_calibers", c->cp / g->reference_diameter);
+        if (c->kind == AERO_COMP_TRANSITION || c->kind == AERO_COMP_BOATTAIL)
+            jw_kint(w, "body_index", (long long)c->body_index);
+        if (c->kind == AERO_COMP_FIN_SET) {
+            jw_knumber(w, "interference_factor", c->interference);
+            jw_knumber(w, "fin_fin_factor", c->fin_fin_factor);
+        }
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+    jw_object_end(w);
+}
+
+static void warning(jw *w, const char *code, const char *severity, const char *pointer,
+                    const char *message)
+{
+    jw_object(w);
+    jw_kstring(w, "code", code);
+    jw_kstring(w, "severity", severity);
+    jw_kstring(w, "message", message);
+    jw_kstring(w, "pointer", pointer);
+    jw_object_end(w);
+}
+
+void aerod_write_warnings(jw *w, const aerod_request *r, const aero_geometry *g)
+{
+    (void)g;
+    jw_key(w, "warnings");
+    jw_array(w);
+    for (size_t i = 0; i < r->vehicle.n_fin_sets; ++i) {
+        const aero_fin_set *f = &r->vehicle.fin_sets[i];
+        char ptr[64], msg[256];
+        snprintf(ptr, sizeof ptr, "/vehicle/fin_sets/%zu/count", i);
+        if (f->count <= 2) {
+            snprintf(msg, sizeof msg,
+                     "%d fin%s: the lift depends on the roll angle (none in the plane of the "
+                     "fins); CN_alpha is the average over roll",
+                     f->count, f->count == 1 ? "" : "s");
+            warning(w, "FINS_ROLL_DEPENDENT", "warning", ptr, msg);
+        } else if (f->count >= 5) {
+            snprintf(msg, sizeof msg,
+                     "%d fins: fin-fin interference factor %.3g applied (Niskanen, table 3.3)",
+                     f->count, aero_fin_fin_factor(f->count));
+            warning(w, "FIN_FIN_INTERFERENCE", "info", ptr, msg);
+        }
+    }
+    jw_array_end(w);
+}
+
+static void write_error(jw *w, const aerod_error *e)
+{
+    jw_object(w);
+    jw_kstring(w, "code", e->code);
+    jw_kstring(w, "message", e->message);
+    jw_kstring(w, "pointer", e->pointer);
+    if (e->rule)
+        jw_kstring(w, "rule", e->rule);
+    jw_object_end(w);
+}
+
+void aerod_write_errors(jw *w, const aerod_errors *errs)
+{
+    jw_object(w);
+    jw_key(w, "error");
+    write_error(w, &errs->e[0]);
+    jw_key(w, "errors");
+    jw_array(w);
+    for (size_t i = 0; i < errs->n; ++i)
+        write_error(w, &errs->e[i]);
+    jw_array_end(w);
+    if (errs->total > errs->n)
+        jw_kint(w, "errors_not_shown", (long long)(errs->total - errs->n));
+    jw_object_end(w);
+}

@@ -1,0 +1,20 @@
+/* Core results -> the reply JSON of the contract core, in the request's units. */
+#ifndef AEROD_JSON_OUT_H
+#define AEROD_JSON_OUT_H
+
+#include "aero/aero.h"
+#include "errors.h"
+#include "jw.h"
+#include "request.h"
+
+/* "units" and the "vehicle" object (derived geometry). */
+void aerod_write_vehicle(jw *w, const aerod_request *req, const aero_geometry *g);
+/* The "barrowman" object. */
+void aerod_write_barrowman(jw *w, const aerod_request *req, const aero_geometry *g,
+                           const aero_barrowman_result *b);
+/* The "warnings" array. */
+void aerod_write_warnings(jw *w, const aerod_request *req, const aero_geometry *g);
+/* A whole error document: {"error": first, "errors": [all]}. */
+void aerod_write_errors(jw *w, const aerod_errors *errs);
+
+#endif

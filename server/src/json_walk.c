@@ -1,0 +1,195 @@
+#include "json_walk.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void walk_init(walk *w, aerod_errors *errs)
+{
+    w->errs = errs;
+    w->ptr[0] = '\0';
+    w->ptr_len = 0;
+    w->overflow = false;
+}
+
+static size_t push(walk *w, const char *seg, bool escape)
+{
+    size_t saved = w->ptr_len;
+    char buf[AEROD_POINTER_MAX];
+    size_t n = 0;
+    buf[n++] = '/';
+    for (const char *p = seg; *p && n + 2 < sizeof buf; ++p) {
+        if (escape && (*p == '~' || *p == '/')) {   /* RFC 6901 escapes */
+            buf[n++] = '~';
+            buf[n++] = *p == '~' ? '0' : '1';
+        } else {
+            buf[n++] = *p;
+        }
+    }
+    if (w->ptr_len + n >= sizeof w->ptr) {
+        w->overflow = true;
+        return saved;
+    }
+    memcpy(w->ptr + w->ptr_len, buf, n);
+    w->ptr_len += n;
+    w->ptr[w->ptr_len] = '\0';
+    return saved;
+}
+
+size_t walk_push_key(walk *w, const char *key) { return push(w, key, true); }
+
+size_t walk_push_index(walk *w, size_t index)
+{
+    char buf[24];
+    snprintf(buf, sizeof buf, "%zu", index);
+    return push(w, buf, false);
+}
+
+void walk_pop(walk *w, size_t saved)
+{
+    w->ptr_len = saved;
+    w->ptr[saved] = '\0';
+}
+
+void walk_error(walk *w, const char *code, const char *fmt, ...)
+{
+    char msg[384];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    aerod_errors_add(w->errs, code, NULL, w->ptr, "%s", msg);
+}
+
+const char *walk_type_name(const cJSON *item)
+{
+    if (!item || cJSON_IsNull(item)) return "null";
+    if (cJSON_IsBool(item)) return "boolean";
+    if (cJSON_IsNumber(item)) return "number";
+    if (cJSON_IsString(item)) return "string";
+    if (cJSON_IsArray(item)) return "array";
+    if (cJSON_IsObject(item)) return "object";
+    return "unknown";
+}
+
+bool walk_object(walk *w, const cJSON *obj, const char *const *allowed, size_t n,
+                 const cJSON **found)
+{
+    for (size_t i = 0; i < n; ++i)
+        found[i] = NULL;
+    if (!cJSON_IsObject(obj)) {
+        walk_error(w, "wrong_type", "must be an object (got %s)", walk_type_name(obj));
+        return false;
+    }
+    for (const cJSON *m = obj->child; m; m = m->next) {
+        size_t i = 0;
+        while (i < n && strcmp(allowed[i], m->string) != 0)
+            ++i;
+        size_t saved = walk_push_key(w, m->string);
+        if (i == n) {
+            walk_error(w, "unknown_field", "is not a field of this object");
+        } else if (found[i]) {
+            walk_error(w, "duplicate_key", "appears more than once");
+        } else {
+            found[i] = m;
+        }
+        walk_pop(w, saved);
+        if (w->errs->n >= AEROD_MAX_ERRORS)
+            return true;   /* the list is full; stop scanning hostile objects */
+    }
+    return true;
+}
+
+void walk_missing(walk *w, const char *key)
+{
+    size_t saved = walk_push_key(w, key);
+    walk_error(w, "missing_field", "is required");
+    walk_pop(w, saved);
+}
+
+bool walk_number(walk *w, const cJSON *item, const char *key, bool required, double lo,
+                 double hi, double *out)
+{
+    if (!item) {
+        if (required)
+            walk_missing(w, key);
+        return false;
+    }
+    size_t saved = walk_push_key(w, key);
+    bool ok = false;
+    if (!cJSON_IsNumber(item))
+        walk_error(w, "wrong_type", "must be a number (got %s)", walk_type_name(item));
+    else if (!isfinite(item->valuedouble))
+        walk_error(w, "not_finite", "must be a finite number (got a value out of double range)");
+    else if (item->valuedouble < lo || item->valuedouble > hi)
+        walk_error(w, "out_of_range", "must lie in [%g, %g] (got %g)", lo, hi,
+                   item->valuedouble);
+    else {
+        *out = item->valuedouble;
+        ok = true;
+    }
+    walk_pop(w, saved);
+    return ok;
+}
+
+bool walk_int(walk *w, const cJSON *item, const char *key, bool required, long lo, long hi,
+              long *out)
+{
+    double v;
+    if (!walk_number(w, item, key, required, (double)lo, (double)hi, &v))
+        return false;
+    if (v != floor(v)) {
+        size_t saved = walk_push_key(w, key);
+        walk_error(w, "wrong_type", "must be an integer (got %g)", v);
+        walk_pop(w, saved);
+        return false;
+    }
+    *out = (long)v;
+    return true;
+}
+
+bool walk_string(walk *w, const cJSON *item, const char *key, bool required, size_t max_len,
+                 const char **out)
+{
+    if (!item) {
+        if (required)
+            walk_missing(w, key);
+        return false;
+    }
+    size_t saved = walk_push_key(w, key);
+    bool ok = false;
+    if (!cJSON_IsString(item))
+        walk_error(w, "wrong_type", "must be a string (got %s)", walk_type_name(item));
+    else if (strlen(item->valuestring) > max_len)
+        walk_error(w, "out_of_range", "must be at most %zu bytes long", max_len);
+    else {
+        *out = item->valuestring;
+        ok = true;
+    }
+    walk_pop(w, saved);
+    return ok;
+}
+
+bool walk_enum(walk *w, const cJSON *item, const char *key, bool required,
+               const char *const *choices, size_t n, size_t *out)
+{
+    const char *s;
+    if (!walk_string(w, item, key, required, 64, &s))
+        return false;
+    for (size_t i = 0; i < n; ++i) {
+        if (strcmp(s, choices[i]) == 0) {
+            *out = i;
+            return true;
+        }
+    }
+    char list[256];
+    size_t len = 0;
+    list[0] = '\0';
+    for (size_t i = 0; i < n && len + 1 < sizeof list; ++i)
+        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", choices[i]);
+    size_t saved = walk_push_key(w, key);
+    walk_error(w, "invalid_value", "must be one of: %s", list);
+    walk_pop(w, saved);
+    return false;
+}

@@ -1,0 +1,133 @@
+#include "jw.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Significant digits of every number: the physics is good to a few per cent,
+ * the geometry to micrometres on metre-sized vehicles. */
+#define JW_DIGITS 6
+
+void jw_init(jw *w, aerod_outbuf *out)
+{
+    memset(w, 0, sizeof *w);
+    w->out = out;
+}
+
+static void put(jw *w, const char *s, size_t n) { aerod_outbuf_append(w->out, s, n); }
+
+/* Comma before a value or key, unless it follows a key. */
+static void prefix(jw *w)
+{
+    if (w->after_key) {
+        w->after_key = false;
+        return;
+    }
+    if (w->need_comma[w->depth])
+        put(w, ",", 1);
+    w->need_comma[w->depth] = true;
+}
+
+static void open(jw *w, char c)
+{
+    prefix(w);
+    put(w, &c, 1);
+    if (w->depth + 1 >= JW_MAX_DEPTH) {
+        w->out->failed = true;
+        return;
+    }
+    w->need_comma[++w->depth] = false;
+}
+
+static void close(jw *w, char c)
+{
+    put(w, &c, 1);
+    if (w->depth > 0)
+        w->depth--;
+}
+
+void jw_object(jw *w) { open(w, '{'); }
+void jw_object_end(jw *w) { close(w, '}'); }
+void jw_array(jw *w) { open(w, '['); }
+void jw_array_end(jw *w) { close(w, ']'); }
+
+static void quoted(jw *w, const char *s)
+{
+    static const char hex[] = "0123456789abcdef";
+    put(w, "\"", 1);
+    const char *run = s;
+    for (; *s; ++s) {
+        unsigned char c = (unsigned char)*s;
+        if (c >= 0x20 && c != '"' && c != '\\')
+            continue;
+        put(w, run, (size_t)(s - run));
+        run = s + 1;
+        char esc[6] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15]};
+        if (c == '"' || c == '\\') {
+            esc[1] = (char)c;
+            put(w, esc, 2);
+        } else if (c == '\n') {
+            put(w, "\\n", 2);
+        } else {
+            put(w, esc, 6);
+        }
+    }
+    put(w, run, (size_t)(s - run));
+    put(w, "\"", 1);
+}
+
+void jw_key(jw *w, const char *key)
+{
+    prefix(w);
+    quoted(w, key);
+    put(w, ":", 1);
+    w->after_key = true;
+}
+
+void jw_string(jw *w, const char *s)
+{
+    prefix(w);
+    quoted(w, s);
+}
+
+void jw_number(jw *w, double v)
+{
+    prefix(w);
+    if (!isfinite(v)) {
+        w->non_finite = true;
+        put(w, "null", 4);
+        return;
+    }
+    if (v == 0.0)
+        v = 0.0;   /* no "-0" */
+    char buf[32];
+    int n = snprintf(buf, sizeof buf, "%.*g", JW_DIGITS, v);
+    put(w, buf, (size_t)n);
+}
+
+void jw_int(jw *w, long long v)
+{
+    prefix(w);
+    char buf[24];
+    int n = snprintf(buf, sizeof buf, "%lld", v);
+    put(w, buf, (size_t)n);
+}
+
+void jw_bool(jw *w, bool v)
+{
+    prefix(w);
+    put(w, v ? "true" : "false", v ? 4 : 5);
+}
+
+void jw_null(jw *w)
+{
+    prefix(w);
+    put(w, "null", 4);
+}
+
+void jw_kstring(jw *w, const char *key, const char *s) { jw_key(w, key); jw_string(w, s); }
+void jw_knumber(jw *w, const char *key, double v) { jw_key(w, key); jw_number(w, v); }
+void jw_kint(jw *w, const char *key, long long v) { jw_key(w, key); jw_int(w, v); }
+void jw_kbool(jw *w, const char *key, bool v) { jw_key(w, key); jw_bool(w, v); }
+
+bool jw_ok(const jw *w) { return !w->out->failed && !w->non_finite && w->depth == 0; }

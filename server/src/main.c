@@ -1,0 +1,103 @@
+/* aerod: `aerod analyze FILE`, `aerod serve`. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api.h"
+#include "serve.h"
+
+/* Request files are small; this caps a mistaken `aerod analyze /dev/zero`. */
+#define MAX_INPUT (16u << 20)
+#define MAX_OUTPUT (64u << 20)
+
+static void usage(FILE *f)
+{
+    fputs("usage: aerod analyze FILE|-     analyse one request file, print the reply JSON\n"
+          "       aerod validate FILE|-    validate it and print the derived geometry\n"
+          "       aerod serve [OPTIONS]    run the HTTP daemon (aerod serve --help)\n"
+          "exit status: 0 success, 2 bad input or usage, 1 internal error\n",
+          f);
+}
+
+/* Reads a whole file ("-" is stdin) into a malloc'd buffer. */
+static char *read_input(const char *path, size_t *len)
+{
+    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    if (!f) {
+        fprintf(stderr, "aerod: %s: %s\n", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0)
+            break;
+        if (n == cap) {
+            if (cap >= MAX_INPUT) {
+                fprintf(stderr, "aerod: %s: larger than %u bytes\n", path, MAX_INPUT);
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            char *p = realloc(buf, cap * 2);
+            if (!p) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = p;
+            cap *= 2;
+        }
+    }
+    if (buf && ferror(f)) {
+        fprintf(stderr, "aerod: %s: read error\n", path);
+        free(buf);
+        buf = NULL;
+    }
+    if (f != stdin)
+        fclose(f);
+    *len = n;
+    return buf;
+}
+
+static int run_route(aerod_route route, const char *path)
+{
+    size_t len;
+    char *body = read_input(path, &len);
+    if (!body)
+        return 2;
+    aerod_outbuf out;
+    aerod_outbuf_init(&out, MAX_OUTPUT);
+    aerod_api_limits limits = aerod_api_default_limits();
+    int status = aerod_api_handle(route, &limits, body, len, &out);
+    free(body);
+    if (out.data)
+        printf("%s\n", out.data);
+    aerod_outbuf_free(&out);
+    if (fflush(stdout) != 0)
+        return 1;
+    return status == 200 ? 0 : status < 500 ? 2 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(cmd, "serve") == 0)
+        return aerod_serve_main(argc - 1, argv + 1);
+    if ((strcmp(cmd, "analyze") == 0 || strcmp(cmd, "validate") == 0) && argc == 3)
+        return run_route(strcmp(cmd, "analyze") == 0 ? AEROD_ROUTE_ANALYZE : AEROD_ROUTE_VALIDATE,
+                         argv[2]);
+    usage(stderr);
+    return 2;
+}

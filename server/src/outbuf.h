@@ -1,0 +1,24 @@
+/* A growable output buffer with a hard size limit, for JSON replies. */
+#ifndef AEROD_OUTBUF_H
+#define AEROD_OUTBUF_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef struct {
+    char *data;      /* NUL-terminated while !failed */
+    size_t len;
+    size_t cap;
+    size_t limit;    /* the buffer never grows past this many bytes */
+    bool failed;     /* out of memory or over the limit: contents are incomplete */
+} aerod_outbuf;
+
+void aerod_outbuf_init(aerod_outbuf *b, size_t limit);
+void aerod_outbuf_free(aerod_outbuf *b);
+void aerod_outbuf_reset(aerod_outbuf *b);
+/* Appends n bytes; on failure sets b->failed and returns false. */
+bool aerod_outbuf_append(aerod_outbuf *b, const char *s, size_t n);
+/* Hands the data to the caller (who frees it with free()); leaves b empty. */
+char *aerod_outbuf_take(aerod_outbuf *b, size_t *len);
+
+#endif

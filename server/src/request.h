@@ -1,0 +1,35 @@
+/* A parsed, validated request: the core's vehicle (SI) plus what the edge
+ * keeps for the reply (units, name) and the flight conditions. */
+#ifndef AEROD_REQUEST_H
+#define AEROD_REQUEST_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "aero/vehicle.h"
+#include "units.h"
+
+#define AEROD_MAX_POINTS 1001   /* hard cap of a Mach or angle sweep */
+#define AEROD_MAX_NAME 128      /* bytes of vehicle.name */
+
+typedef enum { AEROD_POWER_OFF, AEROD_POWER_ON } aerod_power;
+
+typedef struct {
+    aero_vehicle vehicle;
+    const aerod_unit *unit;
+    char name[AEROD_MAX_NAME + 1];
+    bool has_roughness;
+    double roughness;           /* surface roughness height, metres */
+    char finish[24];            /* the named finish, or "" */
+    size_t n_mach;
+    double mach[AEROD_MAX_POINTS];
+    size_t n_alpha;
+    double alpha_deg[AEROD_MAX_POINTS];
+    double altitude;            /* metres */
+    aerod_power power;
+    bool has_wind_speed;
+    double wind_speed;          /* m/s */
+    bool has_rail_exit_speed;
+    double rail_exit_speed;     /* m/s */
+} aerod_request;
+
+#endif

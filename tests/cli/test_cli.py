@@ -1,0 +1,107 @@
+#!/usr/bin/python3
+"""`aerod analyze` and `aerod validate` on the example vehicles: exit codes,
+JSON replies, and the numbers of tests/unit/test_barrowman.c's hand
+calculation for alpha3.json (in its own unit, mm)."""
+import json
+import pathlib
+import subprocess
+import sys
+
+AEROD = sys.argv[1]
+DATA = pathlib.Path(sys.argv[2])
+passed = failed = 0
+
+
+def check(name, cond, detail=""):
+    global passed, failed
+    if cond:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL {name} {detail}")
+
+
+def run(*args, stdin=None):
+    p = subprocess.run([AEROD, *args], input=stdin, capture_output=True, timeout=30)
+    return p.returncode, p.stdout, p.stderr
+
+
+def close(a, b, rel):
+    return abs(a - b) <= rel * abs(b)
+
+
+# Every example vehicle analyses, with the parts issue 2 names.
+examples = sorted(DATA.glob("*.json"))
+check("examples exist", len(examples) >= 3, str(examples))
+for f in examples:
+    rc, out, err = run("analyze", str(f))
+    check(f"{f.name} exit 0", rc == 0, err.decode())
+    try:
+        doc = json.loads(out)
+    except ValueError as e:
+        check(f"{f.name} JSON", False, str(e))
+        continue
+    for key in ("units", "vehicle", "barrowman", "warnings"):
+        check(f"{f.name} has {key}", key in doc)
+    b = doc.get("barrowman", {})
+    check(f"{f.name} cp inside vehicle", 0 < b.get("cp", -1) < doc["vehicle"]["length"])
+    check(f"{f.name} components", b.get("components", [{}])[0].get("name") == "nose")
+
+# alpha3.json by hand (see test_barrowman.c): CN_alpha 25.72503, CP 250.9684 mm,
+# margin 3.16535 cal at CG 175 mm, 3.58202 at burnout.
+rc, out, _ = run("analyze", str(DATA / "alpha3.json"))
+doc = json.loads(out)
+b = doc["barrowman"]
+check("alpha3 units", doc["units"] == "mm")
+check("alpha3 length", close(doc["vehicle"]["length"], 300.0, 1e-9))
+check("alpha3 cn_alpha", close(b["cn_alpha"], 25.72503, 1e-5), b["cn_alpha"])
+check("alpha3 cp", close(b["cp"], 250.9684, 1e-5), b["cp"])
+check("alpha3 margin", close(b["static_margin_calibers"], 3.16535, 1e-5))
+check("alpha3 burnout margin", close(b["static_margin_burnout_calibers"], 3.58202, 1e-5))
+check("alpha3 three fins", doc["vehicle"]["fin_sets"][0]["aspect_ratio"] == 2.5)
+
+# The same request on stdin gives the same bytes.
+rc2, out2, _ = run("analyze", "-", stdin=(DATA / "alpha3.json").read_bytes())
+check("stdin same reply", rc2 == 0 and out2 == out)
+
+# Units: the same vehicle in m and in mm give the same coefficients.
+req = json.loads((DATA / "alpha3.json").read_text())
+v = req["vehicle"]
+k = 0.001
+v["units"] = "m"
+for part in [v["nose"], *v["body"], *v["fin_sets"]]:
+    for key in ("length", "diameter", "root_chord", "tip_chord", "span", "sweep_length",
+                "thickness", "position"):
+        if key in part:
+            part[key] *= k
+for key in ("cg", "cg_burnout"):
+    v["mass"][key] *= k
+rc, out_m, _ = run("analyze", "-", stdin=json.dumps(req).encode())
+bm = json.loads(out_m)["barrowman"]
+check("units m vs mm cn", close(bm["cn_alpha"], b["cn_alpha"], 1e-5))
+check("units m vs mm cp", close(bm["cp"] / k, b["cp"], 1e-5))
+
+# validate: geometry without the method.
+rc, out, _ = run("validate", str(DATA / "hpr_boattail.json"))
+doc = json.loads(out)
+check("validate exit 0", rc == 0)
+check("validate has no barrowman", doc.get("valid") is True and "barrowman" not in doc)
+check("validate boattail", close(doc["vehicle"]["boattail"]["half_angle_deg"], 5.710593, 1e-5))
+
+# Bad input: exit 2 and an error document naming the field.
+bad = json.loads((DATA / "alpha3.json").read_text())
+bad["vehicle"]["fin_sets"][0]["span"] = 0
+rc, out, _ = run("analyze", "-", stdin=json.dumps(bad).encode())
+err = json.loads(out)
+check("bad span exit 2", rc == 2)
+check("bad span pointer", err["error"]["pointer"] == "/vehicle/fin_sets/0/span", err)
+check("bad span code", err["error"]["code"] == "invalid_vehicle")
+rc, out, _ = run("analyze", "-", stdin=b"{not json")
+check("bad json exit 2", rc == 2 and json.loads(out)["error"]["code"] == "invalid_json")
+rc, _, _ = run("analyze", "/nonexistent/file.json")
+check("missing file exit 2", rc == 2)
+rc, _, _ = run("frobnicate")
+check("unknown command exit 2", rc == 2)
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)

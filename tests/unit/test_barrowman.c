@@ -1,0 +1,224 @@
+/* The Barrowman method: each term against a hand calculation, the paper's
+ * cross-checks, and the invariants issue 2 lists. */
+#include "test_util.h"
+
+#include "aero/aero.h"
+#include "vehicles.h"
+
+static aero_barrowman_result run(const aero_vehicle *v)
+{
+    aero_geometry g;
+    aero_barrowman_result r;
+    assert_int_equal(aero_geometry_compute(v, &g), AERO_OK);
+    assert_int_equal(aero_barrowman(v, &g, &r), AERO_OK);
+    return r;
+}
+
+static const aero_component_result *find(const aero_barrowman_result *r, aero_component_kind k)
+{
+    for (size_t i = 0; i < r->n_components; ++i)
+        if (r->components[i].kind == k)
+            return &r->components[i];
+    fail_msg("component %d not found", (int)k);
+    return NULL;
+}
+
+/* alpha3 by hand (d = 0.024, r = 0.012):
+ *   nose (3.7): CN_alpha = 2; CP (3.12) = 0.466 x 0.070 = 0.03262.
+ *   fins (3.8): L_F = sqrt(0.05^2 + (0.02 + 0.015 - 0.025)^2) = 0.0509902,
+ *     2 L_F / (C_R + C_T) = 1.274755, denominator 1 + sqrt(1 + 1.625) = 2.620185,
+ *     4 n (s/d)^2 = 12 x (0.05/0.024)^2 = 52.08333, CN_alpha = 19.87773;
+ *     interference (3.9) 1 + 0.012 / 0.062 = 1.193548 -> 23.72503.
+ *     CP (3.13) = 0.25 + 0.02/3 x 0.11/0.08 + (0.08 - 0.0015/0.08)/6 = 0.269375.
+ *   total (4.5): CN_alpha 25.72503, CP = (2 x 0.03262 + 23.72503 x 0.269375)/25.72503
+ *     = 0.2509684; margin (0.2509684 - 0.175)/0.024 = 3.16535 cal, 25.3228 % of 0.3 m;
+ *     at burnout (0.165): 3.58202 cal. */
+static void alpha3_by_hand(void **state)
+{
+    (void)state;
+    aero_vehicle v = alpha3();
+    aero_barrowman_result r = run(&v);
+    const aero_component_result *nose = find(&r, AERO_COMP_NOSE);
+    const aero_component_result *fins = find(&r, AERO_COMP_FIN_SET);
+    assert_rel(nose->cn_alpha, 2.0, 1e-12);
+    assert_rel(nose->cp, 0.03262, 1e-9);
+    assert_rel(fins->interference, 1.193548, 1e-6);
+    assert_rel(fins->cn_alpha / fins->interference, 19.87773, 1e-6);
+    assert_rel(fins->cn_alpha, 23.72503, 1e-6);
+    assert_rel(fins->cp, 0.269375, 1e-9);
+    assert_rel(r.cn_alpha, 25.72503, 1e-6);
+    assert_rel(r.cp, 0.2509684, 1e-6);
+    assert_true(r.margin.valid);
+    assert_rel(r.margin.calibers, 3.16535, 1e-5);
+    assert_rel(r.margin.percent_length, 25.3228, 1e-5);
+    assert_true(r.margin_burnout.valid);
+    assert_rel(r.margin_burnout.calibers, 3.58202, 1e-5);
+}
+
+/* Paper cross-checks: nose CN_alpha = 2.0 for every shape; tangent ogive CP =
+ * 0.466 L_N (3.12); conical nose CP = 2/3 L_N (volume formula). */
+static void nose_cross_checks(void **state)
+{
+    (void)state;
+    for (int s = 0; s < AERO_NOSE_SHAPE_COUNT; ++s) {
+        aero_vehicle v = alpha3();
+        v.nose.shape = (aero_nose_shape)s;
+        if (s == AERO_NOSE_SECANT_OGIVE) {
+            v.nose.has_shape_parameter = true;
+            v.nose.shape_parameter = 1.5;
+        }
+        aero_barrowman_result r = run(&v);
+        assert_rel(find(&r, AERO_COMP_NOSE)->cn_alpha, 2.0, 1e-12);
+        if (s == AERO_NOSE_TANGENT_OGIVE)
+            assert_near(find(&r, AERO_COMP_NOSE)->cp / v.nose.length, 0.466, 5e-4);
+        if (s == AERO_NOSE_CONICAL)
+            assert_rel(find(&r, AERO_COMP_NOSE)->cp, 2.0 / 3.0 * v.nose.length, 1e-12);
+    }
+}
+
+/* The volume formula X = L - V/A on a von Karman nose: V = pi R^2 L / 2,
+ * so X = L / 2 exactly. */
+static void volume_formula_von_karman(void **state)
+{
+    (void)state;
+    aero_vehicle v = hpr_boattail();
+    aero_barrowman_result r = run(&v);
+    assert_rel(find(&r, AERO_COMP_NOSE)->cp, 0.25, 1e-9);
+}
+
+/* 3.8 for three and four fins: the 4n numerator makes three fins exactly 3/4
+ * of four (the paper's "Three fins", Barrowman's corrected factor). */
+static void three_fins_are_three_quarters(void **state)
+{
+    (void)state;
+    aero_vehicle v3 = alpha3(), v4 = alpha3();
+    v4.fin_sets[0].count = 4;
+    aero_barrowman_result r3 = run(&v3), r4 = run(&v4);
+    assert_rel(find(&r3, AERO_COMP_FIN_SET)->cn_alpha,
+               0.75 * find(&r4, AERO_COMP_FIN_SET)->cn_alpha, 1e-12);
+    /* four fins by hand: 16 x 4.340278 / 2.620185 x 1.193548 = 31.63338 */
+    assert_rel(find(&r4, AERO_COMP_FIN_SET)->cn_alpha, 31.63338, 1e-6);
+}
+
+/* 5..8 fins: (n/2) x one fin x the fin-fin factor. */
+static void many_fins(void **state)
+{
+    (void)state;
+    const double factor[] = {0.948, 0.913, 0.854, 0.81};
+    aero_vehicle v4 = alpha3();
+    v4.fin_sets[0].count = 4;
+    aero_barrowman_result r4 = run(&v4);
+    double cn4 = find(&r4, AERO_COMP_FIN_SET)->cn_alpha;
+    for (int n = 5; n <= 8; ++n) {
+        aero_vehicle v = alpha3();
+        v.fin_sets[0].count = n;
+        aero_barrowman_result r = run(&v);
+        assert_rel(aero_fin_fin_factor(n), factor[n - 5], 1e-12);
+        assert_rel(find(&r, AERO_COMP_FIN_SET)->cn_alpha, cn4 * n / 4.0 * factor[n - 5], 1e-12);
+    }
+    assert_rel(aero_fin_fin_factor(4), 1.0, 0.0);
+}
+
+/* Scaling every length by k leaves CN_alpha and CP / L unchanged. */
+static void scale_invariance(void **state)
+{
+    (void)state;
+    const double ks[] = {0.01, 3.0, 250.0};
+    aero_vehicle base = hpr_boattail();
+    aero_barrowman_result r0 = run(&base);
+    for (size_t i = 0; i < 3; ++i) {
+        aero_vehicle v = hpr_boattail();
+        scale_vehicle(&v, ks[i]);
+        aero_barrowman_result r = run(&v);
+        assert_rel(r.cn_alpha, r0.cn_alpha, 1e-12);
+        assert_rel(r.cp / (2.0 * ks[i]), r0.cp / 2.0, 1e-12);
+        assert_rel(r.margin.calibers, r0.margin.calibers, 1e-9);
+    }
+}
+
+/* Moving the fins aft moves the CP aft. */
+static void fins_aft_move_cp_aft(void **state)
+{
+    (void)state;
+    double last = 0.0;
+    for (int i = 0; i <= 5; ++i) {
+        aero_vehicle v = alpha3();
+        v.fin_sets[0].position = 0.20 + 0.01 * i;
+        aero_barrowman_result r = run(&v);
+        assert_true(r.cp > last);
+        last = r.cp;
+    }
+}
+
+/* Adding a boat-tail moves the CP forward; the boat-tail's CN_alpha is
+ * -2 (1 - (d_R/d)^2) (3.10) = -2 (1 - 0.64) = -0.72 and its CP (3.14) is
+ * 1.9 + 0.1/3 (1 + 1/(1 + 0.1/0.08)) = 1.9481481. */
+static void boattail_moves_cp_forward(void **state)
+{
+    (void)state;
+    aero_vehicle with = hpr_boattail(), without = hpr_boattail();
+    without.body[1] = (aero_body){AERO_BODY_TUBE, 0.10, 0.10, 0.10};
+    aero_barrowman_result rw = run(&with), rn = run(&without);
+    assert_true(rw.cp < rn.cp);
+    const aero_component_result *bt = find(&rw, AERO_COMP_BOATTAIL);
+    assert_rel(bt->cn_alpha, -0.72, 1e-12);
+    assert_rel(bt->cp, 1.9481481, 1e-7);
+    assert_int_equal(bt->body_index, 1);
+}
+
+/* A transition whose diameters are equal contributes nothing. */
+static void equal_transition_contributes_nothing(void **state)
+{
+    (void)state;
+    aero_vehicle tube = alpha3(), trans = alpha3();
+    trans.n_body = 2;
+    trans.body[0].length = 0.10;
+    trans.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.13, 0.024, 0.024};
+    aero_barrowman_result rt = run(&tube), rr = run(&trans);
+    assert_near(find(&rr, AERO_COMP_TRANSITION)->cn_alpha, 0.0, 1e-15);
+    assert_rel(rr.cn_alpha, rt.cn_alpha, 1e-12);
+    assert_rel(rr.cp, rt.cp, 1e-12);
+}
+
+/* A flare (growing aft) lifts: CN_alpha = 2 ((d2/d)^2 - (d1/d)^2) > 0,
+ * on d = 0.030: 2 (1 - 0.64) = 0.72. */
+static void flare_lifts(void **state)
+{
+    (void)state;
+    aero_vehicle v = alpha3();
+    v.n_body = 3;
+    v.body[0].length = 0.1;
+    v.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.03, 0.024, 0.030};
+    v.body[2] = (aero_body){AERO_BODY_TUBE, 0.10, 0.030, 0.030};
+    aero_barrowman_result r = run(&v);
+    const aero_component_result *t = find(&r, AERO_COMP_TRANSITION);
+    assert_rel(t->cn_alpha, 0.72, 1e-12);
+    /* nose on d = 0.030: 2 (0.024/0.030)^2 = 1.28 */
+    assert_rel(find(&r, AERO_COMP_NOSE)->cn_alpha, 1.28, 1e-12);
+}
+
+static void margin_helper(void **state)
+{
+    (void)state;
+    aero_margin m = aero_margin_of(1.5, 1.2, 0.1, 2.0);
+    assert_rel(m.calibers, 3.0, 1e-12);
+    assert_rel(m.percent_length, 15.0, 1e-12);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(alpha3_by_hand),
+        cmocka_unit_test(nose_cross_checks),
+        cmocka_unit_test(volume_formula_von_karman),
+        cmocka_unit_test(three_fins_are_three_quarters),
+        cmocka_unit_test(many_fins),
+        cmocka_unit_test(scale_invariance),
+        cmocka_unit_test(fins_aft_move_cp_aft),
+        cmocka_unit_test(boattail_moves_cp_forward),
+        cmocka_unit_test(equal_transition_contributes_nothing),
+        cmocka_unit_test(flare_lifts),
+        cmocka_unit_test(margin_helper),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,187 @@
+/* The request reader: strictness (every error with its pointer), units. */
+#include "test_util.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "json_in.h"
+
+static aerod_request REQ;
+static aerod_errors ERRS;
+
+static bool parse(const char *text)
+{
+    aerod_api_limits lim = aerod_api_default_limits();
+    return aerod_parse_request(text, strlen(text), &lim, &REQ, &ERRS);
+}
+
+/* The vehicle of the contract core, with a hole %s for one more field. */
+#define VEHICLE(extra_nose, extra_fin, extra_vehicle)                                         \
+    "{\"vehicle\": {\"units\": \"mm\", \"nose\": {\"shape\": \"tangent_ogive\", \"length\": 70, " \
+    "\"diameter\": 24" extra_nose "}, \"body\": [{\"type\": \"tube\", \"length\": 230, "          \
+    "\"diameter\": 24}], \"fin_sets\": [{\"count\": 3, \"root_chord\": 50, \"tip_chord\": 30, "   \
+    "\"span\": 50, \"sweep_length\": 20, \"position\": 250" extra_fin "}]" extra_vehicle "}}"
+
+static void expect_error(const char *text, const char *code, const char *pointer)
+{
+    assert_false(parse(text));
+    for (size_t i = 0; i < ERRS.n; ++i)
+        if (strcmp(ERRS.e[i].code, code) == 0 && strcmp(ERRS.e[i].pointer, pointer) == 0)
+            return;
+    fail_msg("no %s at '%s'; first error: %s at '%s': %s", code, pointer,
+             ERRS.n ? ERRS.e[0].code : "-", ERRS.n ? ERRS.e[0].pointer : "-",
+             ERRS.n ? ERRS.e[0].message : "-");
+}
+
+static void minimal_vehicle_in_mm(void **state)
+{
+    (void)state;
+    assert_true(parse(VEHICLE("", "", "")));
+    assert_string_equal(REQ.unit->name, "mm");
+    assert_rel(REQ.vehicle.nose.length, 0.070, 1e-12);
+    assert_rel(REQ.vehicle.fin_sets[0].position, 0.250, 1e-12);
+    assert_int_equal(REQ.vehicle.n_body, 1);
+    assert_int_equal(REQ.vehicle.fin_sets[0].count, 3);
+    assert_false(REQ.vehicle.mass.has_cg);
+}
+
+static void units_convert(void **state)
+{
+    (void)state;
+    assert_true(parse("{\"vehicle\": {\"units\": \"in\", \"nose\": {\"shape\": \"conical\", "
+                      "\"length\": 10, \"diameter\": 2}, \"body\": [{\"type\": \"tube\", "
+                      "\"length\": 20, \"diameter\": 2}], \"fin_sets\": [{\"count\": 4, "
+                      "\"root_chord\": 4, \"tip_chord\": 2, \"span\": 3, \"sweep_angle_deg\": 30, "
+                      "\"position\": 26}], \"mass\": {\"cg\": 18}}}"));
+    assert_rel(REQ.vehicle.nose.length, 0.254, 1e-12);
+    assert_rel(REQ.vehicle.mass.cg, 18 * 0.0254, 1e-12);
+    assert_int_equal(REQ.vehicle.fin_sets[0].sweep_kind, AERO_SWEEP_ANGLE);
+    assert_rel(REQ.vehicle.fin_sets[0].sweep, PI / 6.0, 1e-12);
+}
+
+static void conditions_ranges_and_lists(void **state)
+{
+    (void)state;
+    assert_true(parse("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, "
+                      "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
+                      "\"diameter\": 0.1}], \"fin_sets\": [{\"count\": 4, \"root_chord\": 0.2, "
+                      "\"tip_chord\": 0.1, \"span\": 0.1, \"position\": 2.7}]}, "
+                      "\"conditions\": {\"mach\": {\"from\": 0.1, \"to\": 2.0, \"step\": 0.1}, "
+                      "\"alpha_deg\": [0, 2, 4], \"altitude\": 1000, \"power\": \"on\"}}"));
+    assert_int_equal(REQ.n_mach, 20);
+    assert_rel(REQ.mach[19], 2.0, 1e-12);
+    assert_int_equal(REQ.n_alpha, 3);
+    assert_int_equal(REQ.power, AEROD_POWER_ON);
+    assert_rel(REQ.altitude, 1000.0, 0.0);
+}
+
+static void strictness(void **state)
+{
+    (void)state;
+    expect_error(VEHICLE(", \"colour\": \"red\"", "", ""), "unknown_field", "/vehicle/nose/colour");
+    expect_error(VEHICLE(", \"Length\": 3", "", ""), "unknown_field", "/vehicle/nose/Length");
+    expect_error(VEHICLE(", \"length\": 71", "", ""), "duplicate_key", "/vehicle/nose/length");
+    expect_error(VEHICLE("", ", \"span\": \"50\"", ""), "duplicate_key", "/vehicle/fin_sets/0/span");
+    expect_error(VEHICLE("", "", ", \"reference_diameter\": 1e999"), "not_finite",
+                 "/vehicle/reference_diameter");
+    expect_error(VEHICLE("", "", ", \"reference_diameter\": true"), "wrong_type",
+                 "/vehicle/reference_diameter");
+    expect_error("{\"vehicle\": {\"units\": \"furlong\"}}", "invalid_value", "/vehicle/units");
+    expect_error("{\"vehicle\": {\"fin_sets\": [{\"count\": 2.5}]}}", "wrong_type",
+                 "/vehicle/fin_sets/0/count");
+    expect_error(VEHICLE("", ", \"cross_section\": 1", ""), "wrong_type",
+                 "/vehicle/fin_sets/0/cross_section");
+    expect_error(VEHICLE("", ", \"sweep_angle_deg\": 10", ""), "conflicting_fields",
+                 "/vehicle/fin_sets/0/sweep_angle_deg");
+    expect_error("{\"vehicle\": {}}", "missing_field", "/vehicle/nose");
+    expect_error("{}", "missing_field", "/vehicle");
+    expect_error("[]", "wrong_type", "");
+    expect_error("{\"vehicle\": 1, \"x~/y\": 2}", "unknown_field", "/x~0~1y");
+    expect_error(VEHICLE("", "", ", \"mass\": {\"cg\": 175.5, \"cg\": 1}"), "duplicate_key",
+                 "/vehicle/mass/cg");
+    expect_error("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, \"diameter\": 1}, "
+                 "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 1, "
+                 "\"aft_diameter\": 1}], \"fin_sets\": []}}",
+                 "unknown_field", "/vehicle/body/0/aft_diameter");
+}
+
+static void lexical(void **state)
+{
+    (void)state;
+    expect_error("{\"vehicle\": 01}", "invalid_json", "");
+    expect_error("{\"vehicle\": \"a\x01\"}", "invalid_json", "");
+    expect_error("{\"vehicle\": \"\xff\"}", "invalid_json", "");
+    expect_error("{\"vehicle\": ", "invalid_json", "");
+    expect_error("{\"vehicle\": {}} trailing", "invalid_json", "");
+    /* a NUL inside the length */
+    aerod_api_limits lim = aerod_api_default_limits();
+    const char nul[] = "{\"vehicle\": {}}\0{}";
+    assert_false(aerod_parse_request(nul, sizeof nul - 1, &lim, &REQ, &ERRS));
+    assert_string_equal(ERRS.e[0].code, "invalid_json");
+    /* exponents may have leading zeros; -0.5 and 10 are fine */
+    assert_true(parse(VEHICLE("", "", ", \"mass\": {\"cg\": 1.75e02, \"mass\": 0.5}")));
+    assert_rel(REQ.vehicle.mass.cg, 0.175, 1e-12);
+}
+
+/* The core's rules come back as invalid_vehicle errors with pointers and
+ * values in the request's units. */
+static void physics_errors_point_at_fields(void **state)
+{
+    (void)state;
+    expect_error(VEHICLE("", ", \"thickness\": 0", ""), "invalid_vehicle",
+                 "/vehicle/fin_sets/0/thickness");
+    expect_error(VEHICLE("", "", ", \"mass\": {\"cg\": 400}"), "invalid_vehicle", "/vehicle/mass/cg");
+    assert_non_null(strstr(ERRS.e[0].message, "400 mm"));
+    assert_string_equal(ERRS.e[0].rule, "outside_vehicle");
+    expect_error("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, \"diameter\": 1}, "
+                 "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 2}], "
+                 "\"fin_sets\": [{\"count\": 4, \"root_chord\": 0.5, \"tip_chord\": 0.2, "
+                 "\"span\": 0.5, \"position\": 1.6}]}}",
+                 "invalid_vehicle", "/vehicle/body/0/diameter");
+}
+
+static void sweep_limits(void **state)
+{
+    (void)state;
+    expect_error("{\"vehicle\": {}, \"conditions\": {\"mach\": {\"from\": 0, \"to\": 10, "
+                 "\"step\": 0.001}}}",
+                 "too_many_points", "/conditions/mach");
+    expect_error("{\"vehicle\": {}, \"conditions\": {\"mach\": [0.5, 11]}}", "out_of_range",
+                 "/conditions/mach/1");
+    expect_error("{\"vehicle\": {}, \"conditions\": {\"mach\": {\"from\": 1, \"to\": 0.5, "
+                 "\"step\": 0.1}}}",
+                 "out_of_range", "/conditions/mach/to");
+    expect_error("{\"vehicle\": {}, \"conditions\": {\"alpha_deg\": \"all\"}}", "wrong_type",
+                 "/conditions/alpha_deg");
+}
+
+/* A hostile object with thousands of unknown keys stops at the error cap. */
+static void error_list_is_bounded(void **state)
+{
+    (void)state;
+    size_t cap = 200000, n = 0;
+    char *s = malloc(cap);
+    n += (size_t)snprintf(s + n, cap - n, "{");
+    for (int i = 0; i < 10000; ++i)
+        n += (size_t)snprintf(s + n, cap - n, "%s\"k%d\":1", i ? "," : "", i);
+    snprintf(s + n, cap - n, "}");
+    assert_false(parse(s));
+    assert_int_equal(ERRS.n, AEROD_MAX_ERRORS);
+    free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(minimal_vehicle_in_mm),
+        cmocka_unit_test(units_convert),
+        cmocka_unit_test(conditions_ranges_and_lists),
+        cmocka_unit_test(strictness),
+        cmocka_unit_test(lexical),
+        cmocka_unit_test(physics_errors_point_at_fields),
+        cmocka_unit_test(sweep_limits),
+        cmocka_unit_test(error_list_is_bounded),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,35 @@
+/* Shared helpers of the cmocka unit tests. */
+#ifndef AEROD_TEST_UTIL_H
+#define AEROD_TEST_UTIL_H
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <math.h>
+
+#define PI 3.14159265358979323846
+
+/* |got - want| <= rel |want|, with both values printed on failure. */
+#define assert_rel(got, want, rel) assert_rel_at((got), (want), (rel), __FILE__, __LINE__)
+#define assert_near(got, want, abs_tol) assert_near_at((got), (want), (abs_tol), __FILE__, __LINE__)
+
+static inline void assert_rel_at(double got, double want, double rel, const char *file, int line)
+{
+    if (!(fabs(got - want) <= rel * fabs(want))) {
+        print_error("%s:%d: got %.12g, want %.12g (relative error %.3g > %.3g)\n", file, line,
+                    got, want, fabs(got - want) / fabs(want), rel);
+        fail();
+    }
+}
+
+static inline void assert_near_at(double got, double want, double tol, const char *file, int line)
+{
+    if (!(fabs(got - want) <= tol)) {
+        print_error("%s:%d: got %.12g, want %.12g (error %.3g > %.3g)\n", file, line, got, want,
+                    fabs(got - want), tol);
+        fail();
+    }
+}
+
+#endif

@@ -1,0 +1,69 @@
+/* Example vehicles for the unit tests, in SI; the same as tests/data/. */
+#ifndef AEROD_TEST_VEHICLES_H
+#define AEROD_TEST_VEHICLES_H
+
+#include "aero/vehicle.h"
+
+/* tests/data/alpha3.json: tangent ogive 70 mm x 24 mm, tube 230 mm, three
+ * fins C_R 50, C_T 30, s 50, X_R 20 at 250 mm; CG 175 mm, burnout 165 mm. */
+static inline aero_vehicle alpha3(void)
+{
+    aero_vehicle v = {0};
+    v.nose = (aero_nose){AERO_NOSE_TANGENT_OGIVE, false, 0.0, 0.070, 0.024};
+    v.n_body = 1;
+    v.body[0] = (aero_body){AERO_BODY_TUBE, 0.230, 0.024, 0.024};
+    v.n_fin_sets = 1;
+    v.fin_sets[0] = (aero_fin_set){3, 0.050, 0.030, 0.050, AERO_SWEEP_LENGTH, 0.020, true,
+                                   0.0024, AERO_FIN_ROUNDED, 0.250};
+    v.mass.has_cg = true;
+    v.mass.cg = 0.175;
+    v.mass.has_cg_burnout = true;
+    v.mass.cg_burnout = 0.165;
+    return v;
+}
+
+/* tests/data/hpr_boattail.json: von Karman 0.5 x 0.1 m, tube 1.4 m, boat-tail
+ * 0.1 m from 0.1 to 0.08 m, four fins C_R 0.25, C_T 0.10, s 0.12, 45 deg
+ * leading edge, at 1.62 m; CG 1.15 m. */
+static inline aero_vehicle hpr_boattail(void)
+{
+    aero_vehicle v = {0};
+    v.nose = (aero_nose){AERO_NOSE_VON_KARMAN, false, 0.0, 0.50, 0.10};
+    v.n_body = 2;
+    v.body[0] = (aero_body){AERO_BODY_TUBE, 1.40, 0.10, 0.10};
+    v.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.10, 0.10, 0.08};
+    v.n_fin_sets = 1;
+    v.fin_sets[0] = (aero_fin_set){4, 0.25, 0.10, 0.12, AERO_SWEEP_ANGLE,
+                                   45.0 * 3.14159265358979323846 / 180.0, true, 0.004,
+                                   AERO_FIN_AIRFOIL, 1.62};
+    v.mass.has_cg = true;
+    v.mass.cg = 1.15;
+    return v;
+}
+
+/* Multiplies every length by k. */
+static inline void scale_vehicle(aero_vehicle *v, double k)
+{
+    v->nose.length *= k;
+    v->nose.diameter *= k;
+    for (size_t i = 0; i < v->n_body; ++i) {
+        v->body[i].length *= k;
+        v->body[i].fore_diameter *= k;
+        v->body[i].aft_diameter *= k;
+    }
+    for (size_t i = 0; i < v->n_fin_sets; ++i) {
+        aero_fin_set *f = &v->fin_sets[i];
+        f->root_chord *= k;
+        f->tip_chord *= k;
+        f->span *= k;
+        if (f->sweep_kind == AERO_SWEEP_LENGTH)
+            f->sweep *= k;
+        f->thickness *= k;
+        f->position *= k;
+    }
+    v->reference_diameter *= k;
+    v->mass.cg *= k;
+    v->mass.cg_burnout *= k;
+}
+
+#endif
