@@ -1,11 +1,6 @@
 # The aero core: pure C11, no I/O. Built static and shared from one object set.
-set(AERO_CORE_SOURCES
-  src/status.c
-  src/quadrature.c
-  src/nose.c
-  src/validate.c
-  src/geometry.c
-  src/barrowman.c)
+# Every file of src/ is part of the core (one concern per file).
+file(GLOB AERO_CORE_SOURCES CONFIGURE_DEPENDS src/*.c)
 
 add_library(aero_core_objects OBJECT ${AERO_CORE_SOURCES})
 set_target_properties(aero_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,44 @@
+/* Linear interpolation in the paper's tables, in one and two dimensions.
+ * An input outside a table is clamped to its edge and reported, so the caller
+ * can turn it into an applicability warning: clamping is never silent. */
+#ifndef AERO_INTERP_H
+#define AERO_INTERP_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "aero/status.h"
+
+/* y(x) at n strictly increasing breakpoints. */
+typedef struct {
+    const char *source;   /* the paper's table and its ESDU sheet */
+    size_t n;
+    const double *x;
+    const double *y;
+} aero_table1;
+
+/* z(x, y) on a grid: z[i * ny + j] at (x[i], y[j]), both axes increasing. */
+typedef struct {
+    const char *source;
+    size_t nx, ny;
+    const double *x;
+    const double *y;
+    const double *z;
+} aero_table2;
+
+/* What happened on one axis. */
+typedef struct {
+    bool clamped;     /* the input was outside [lo, hi] and was moved to the edge */
+    double input;     /* the value asked for */
+    double lo, hi;    /* the table's extent on this axis */
+} aero_clamp;
+
+/* Interpolates t at x. Returns AERO_E_ARG for NULL arguments, a table with
+ * fewer than two points, or a NaN input. clamp may be NULL only when the
+ * caller has proved x inside the table. */
+aero_status aero_interp1(const aero_table1 *t, double x, double *out, aero_clamp *clamp);
+
+/* Bilinear interpolation of t at (x, y); one clamp report per axis. */
+aero_status aero_interp2(const aero_table2 *t, double x, double y, double *out,
+                         aero_clamp *clamp_x, aero_clamp *clamp_y);
+
+#endif

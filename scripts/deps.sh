@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages aerod needs to build, test and run.
+# Used by the README's commands, by .ci/run and by the Dockerfile.
+#   scripts/deps.sh          build + test dependencies
+#   scripts/deps.sh runtime  only what the daemon needs at run time
+set -euo pipefail
+
+runtime=(libmicrohttpd12 libcjson1 ca-certificates)
+build=(build-essential cmake pkg-config git libmicrohttpd-dev libcjson-dev libcmocka-dev
+       python3 python3-jsonschema curl nodejs npm)
+
+if [ "${1:-}" = runtime ]; then pkgs=("${runtime[@]}"); else pkgs=("${runtime[@]}" "${build[@]}"); fi
+
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "deps: installing ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
