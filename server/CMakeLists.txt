@@ -21,12 +21,26 @@ add_library(aerod_api STATIC
   src/json_in.c
   src/vehicle_errors.c
   src/json_out.c
+  src/json_ext.c
+  src/notes_text.c
   src/api.c)
 target_include_directories(aerod_api PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aerod_api PUBLIC aero_core_static PkgConfig::CJSON PRIVATE aerod_warnings)
 
 # The HTTP layer's files (serve.c, http_*.c).
 file(GLOB AEROD_HTTP_SOURCES CONFIGURE_DEPENDS src/serve.c src/http_*.c)
-add_executable(aerod src/main.c ${AEROD_HTTP_SOURCES})
+# openapi.yaml and schemas/*.json, embedded so the binary serves its own contract.
+file(GLOB AEROD_SCHEMA_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/*.json)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${AEROD_SCHEMA_FILES}
+          ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  COMMENT "Embedding openapi.yaml and schemas/"
+  VERBATIM)
+add_executable(aerod src/main.c ${AEROD_HTTP_SOURCES}
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c)
 target_link_libraries(aerod PRIVATE aerod_api PkgConfig::MHD Threads::Threads aerod_warnings)
 install(TARGETS aerod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

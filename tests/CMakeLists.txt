@@ -8,6 +8,7 @@ foreach(file ${AEROD_UNIT_TESTS})
   add_executable(test_${name} ${file})
   target_link_libraries(test_${name} PRIVATE aerod_api aero_core_static PkgConfig::CMOCKA
                         aerod_warnings)
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   add_test(NAME unit_${name} COMMAND test_${name})
 endforeach()
 
@@ -15,3 +16,9 @@ endforeach()
 add_test(NAME cli_analyze
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:aerod>
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# The daemon over real HTTP: routes, limits, CORS, shutdown, hostile requests.
+add_test(NAME daemon
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/daemon/run_daemon_tests.py
+          $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
+set_tests_properties(daemon PROPERTIES TIMEOUT 90)

@@ -36,7 +36,7 @@ static aero_component_result component(aero_component_kind kind, size_t index,
  * the reference diameter is not the nose's. CP: 0.466 L_N for the tangent ogive
  * (equ. 3.12); for every other shape Barrowman's volume formula
  * X = L_N - V / A_base, which is 2/3 L_N for the cone. */
-static aero_component_result nose_term(const aero_nose *n, const aero_geometry *g)
+aero_component_result aero_barrowman_nose(const aero_nose *n, const aero_geometry *g)
 {
     double dr = n->diameter / g->reference_diameter;
     double a_base = 0.25 * 3.14159265358979323846 * n->diameter * n->diameter;
@@ -50,10 +50,12 @@ static aero_component_result nose_term(const aero_nose *n, const aero_geometry *
  * (d1 = d) to any pair, so a flare (d2 > d1) lifts and a boat-tail pulls.
  * CP = X_P + L/3 (1 + (1 - d1/d2) / (1 - (d1/d2)^2)) (equ. 3.14); the fraction
  * equals 1 / (1 + d1/d2), which has no 0/0 at equal diameters. */
-static aero_component_result transition_term(const aero_body *b, const aero_body_geometry *bg,
-                                             const aero_geometry *g, aero_component_kind kind,
-                                             size_t index, size_t body_index)
+aero_component_result aero_barrowman_transition(const aero_vehicle *v, const aero_geometry *g,
+                                                size_t body_index, aero_component_kind kind,
+                                                size_t index)
 {
+    const aero_body *b = &v->body[body_index];
+    const aero_body_geometry *bg = &g->body[body_index];
     double d = g->reference_diameter;
     double q1 = b->fore_diameter / d, q2 = b->aft_diameter / d;
     double cn = 2.0 * (q2 * q2 - q1 * q1);
@@ -66,9 +68,11 @@ static aero_component_result transition_term(const aero_body *b, const aero_body
  * 1 + r/(s + r) (equ. 3.9). The n in 4n is what makes three fins 3/4 of four
  * (the paper's "Three fins": Barrowman's corrected factor 3/4); for 1 and 2
  * fins it is the average over roll angle. CP: equ. 3.13. */
-static aero_component_result fin_term(const aero_fin_set *f, const aero_fin_geometry *fg,
-                                      const aero_geometry *g, size_t index)
+aero_component_result aero_barrowman_fin_set(const aero_vehicle *v, const aero_geometry *g,
+                                             size_t index)
 {
+    const aero_fin_set *f = &v->fin_sets[index];
+    const aero_fin_geometry *fg = &g->fin_sets[index];
     double s = f->span, cr = f->root_chord, ct = f->tip_chord, xr = fg->sweep_length;
     double sd = s / g->reference_diameter;
     double q = 2.0 * fg->mid_chord_length / (cr + ct);
@@ -94,20 +98,19 @@ aero_status aero_barrowman(const aero_vehicle *v, const aero_geometry *g,
         return AERO_E_INVALID;
 
     size_t n = 0, n_transitions = 0;
-    out->components[n++] = nose_term(&v->nose, g);
+    out->components[n++] = aero_barrowman_nose(&v->nose, g);
     for (size_t i = 0; i < v->n_body; ++i) {
-        const aero_body *b = &v->body[i];
-        if (b->type != AERO_BODY_TRANSITION)
+        if (v->body[i].type != AERO_BODY_TRANSITION)
             continue;   /* a cylinder carries no lift at zero angle (Barrowman) */
         bool boattail = g->has_boattail && i == g->boattail_index;
-        out->components[n++] = transition_term(
-            b, &g->body[i], g, boattail ? AERO_COMP_BOATTAIL : AERO_COMP_TRANSITION,
-            boattail ? 0 : n_transitions, i);
+        out->components[n++] = aero_barrowman_transition(
+            v, g, i, boattail ? AERO_COMP_BOATTAIL : AERO_COMP_TRANSITION,
+            boattail ? 0 : n_transitions);
         if (!boattail)
             n_transitions++;
     }
     for (size_t i = 0; i < v->n_fin_sets; ++i)
-        out->components[n++] = fin_term(&v->fin_sets[i], &g->fin_sets[i], g, i);
+        out->components[n++] = aero_barrowman_fin_set(v, g, i);
     out->n_components = n;
 
     /* Overall CP: the CN_alpha-weighted mean of the component CPs (equ. 4.5). */

@@ -4,7 +4,9 @@
 #include <string.h>
 
 #include "aero/aero.h"
+#include "aero/extended.h"
 #include "json_in.h"
+#include "json_ext.h"
 #include "json_out.h"
 #include "version.h"
 
@@ -29,40 +31,83 @@ static int internal_error(aerod_outbuf *out, const char *message)
     return 500;
 }
 
+#define MAX_NOTES 64
+
+/* The results of every method for one request; heap-allocated, since the
+ * sweeps make it large. */
+typedef struct {
+    aero_geometry g;
+    aero_barrowman_result b;
+    aero_extended_setup s;
+    aero_note note_store[MAX_NOTES];
+    aero_notes notes;
+    aero_extended_point mach[AEROD_MAX_POINTS];
+    aero_extended_alpha_point alpha[AEROD_MAX_POINTS];
+} analysis;
+
+static int degenerate(aerod_outbuf *out)
+{
+    aerod_errors errs = {0};
+    aerod_errors_add(&errs, "degenerate_vehicle", NULL, "/vehicle",
+                     "the vehicle's total normal-force slope is not positive: it has no "
+                     "centre of pressure (add or enlarge fins)");
+    return reply_errors(out, &errs, 400);
+}
+
+/* Runs the methods; returns 0 or the HTTP status of a failure. */
+static int run_methods(aerod_route route, const aerod_request *req, analysis *a, aerod_outbuf *out)
+{
+    const aero_vehicle *v = &req->vehicle;
+    a->notes = (aero_notes){a->note_store, MAX_NOTES, 0, 0};
+    if (aero_geometry_compute(v, &a->g) != AERO_OK)
+        return internal_error(out, "geometry failed on a validated vehicle");
+    if (aero_extended_prepare(v, &a->g, req->altitude, req->alpha_mach, &a->s, &a->notes) != AERO_OK)
+        return internal_error(out, "the extended method could not be prepared");
+    if (route == AEROD_ROUTE_VALIDATE)
+        return 0;
+    aero_status st = aero_barrowman(v, &a->g, &a->b);
+    for (size_t i = 0; st == AERO_OK && i < req->n_mach; ++i)
+        st = aero_extended_at_mach(&a->s, v, req->mach[i], &a->mach[i], &a->notes);
+    for (size_t i = 0; st == AERO_OK && i < req->n_alpha; ++i)
+        st = aero_extended_at_alpha(&a->s, v, req->alpha_deg[i] * 3.14159265358979323846 / 180.0,
+                                    &a->alpha[i], &a->notes);
+    if (st == AERO_E_DEGENERATE)
+        return degenerate(out);
+    if (st != AERO_OK)
+        return internal_error(out, "a method failed on a validated vehicle");
+    return 0;
+}
+
 /* Everything after a valid parse: the core's results, written out. */
 static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *out)
 {
-    aero_geometry g;
-    aero_barrowman_result b;
-    if (aero_geometry_compute(&req->vehicle, &g) != AERO_OK)
-        return internal_error(out, "geometry failed on a validated vehicle");
-    aero_status st = route == AEROD_ROUTE_ANALYZE ? aero_barrowman(&req->vehicle, &g, &b) : AERO_OK;
-    if (st == AERO_E_DEGENERATE) {
-        aerod_errors errs = {0};
-        aerod_errors_add(&errs, "degenerate_vehicle", NULL, "/vehicle",
-                         "the vehicle's total normal-force slope is not positive: it has no "
-                         "centre of pressure (add or enlarge fins)");
-        return reply_errors(out, &errs, 400);
+    analysis *a = malloc(sizeof *a);
+    if (!a)
+        return internal_error(out, "out of memory");
+    int status = run_methods(route, req, a, out);
+    if (status == 0) {
+        jw w;
+        jw_init(&w, out);
+        jw_object(&w);
+        if (route == AEROD_ROUTE_VALIDATE)
+            jw_kbool(&w, "valid", true);
+        aerod_write_vehicle(&w, req, &a->g);
+        if (route == AEROD_ROUTE_ANALYZE) {
+            aerod_write_barrowman(&w, req, &a->g, &a->b);
+            aerod_write_extended(&w, req, &a->s, a->mach, req->n_mach, a->alpha, req->n_alpha);
+        }
+        aerod_write_notes(&w, req, &a->notes);
+        jw_object_end(&w);
+        status = 200;
+        if (!jw_ok(&w)) {
+            bool over = out->failed;
+            aerod_outbuf_reset(out);
+            status = internal_error(out, over ? "the reply exceeds the output limit"
+                                              : "a result was not finite");
+        }
     }
-    if (st != AERO_OK)
-        return internal_error(out, "the Barrowman method failed on a validated vehicle");
-
-    jw w;
-    jw_init(&w, out);
-    jw_object(&w);
-    if (route == AEROD_ROUTE_VALIDATE)
-        jw_kbool(&w, "valid", true);
-    aerod_write_vehicle(&w, req, &g);
-    if (route == AEROD_ROUTE_ANALYZE)
-        aerod_write_barrowman(&w, req, &g, &b);
-    aerod_write_warnings(&w, req, &g);
-    jw_object_end(&w);
-    if (!jw_ok(&w)) {
-        aerod_outbuf_reset(out);
-        return internal_error(out, out->failed ? "the reply exceeds the output limit"
-                                               : "a result was not finite");
-    }
-    return 200;
+    free(a);
+    return status;
 }
 
 int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const char *body,
@@ -111,7 +156,7 @@ void aerod_api_version(aerod_outbuf *out)
     jw_key(&w, "methods");
     jw_object(&w);
     jw_kbool(&w, "barrowman", true);
-    jw_kbool(&w, "extended", false);
+    jw_kbool(&w, "extended", true);
     jw_kbool(&w, "drag", false);
     jw_kbool(&w, "stability", false);
     jw_object_end(&w);

@@ -301,7 +301,7 @@ static size_t read_sweep(walk *w, const cJSON *item, const char *key, double lo,
 static void read_conditions(walk *w, const cJSON *obj, const aerod_api_limits *lim,
                             aerod_request *r)
 {
-    static const char *const K[] = {"mach", "alpha_deg", "altitude", "power"};
+    static const char *const K[] = {"mach", "alpha_deg", "altitude", "power", "alpha_mach"};
     static const char *const POWER[] = {"off", "on"};
     const cJSON *f[N(K)];
     if (!walk_object(w, obj, K, N(K), f))
@@ -318,6 +318,20 @@ static void read_conditions(walk *w, const cJSON *obj, const aerod_api_limits *l
     size_t p;
     if (walk_enum(w, f[3], "power", false, POWER, N(POWER), &p))
         r->power = p ? AEROD_POWER_ON : AEROD_POWER_OFF;
+    /* The angle-of-attack data of the paper are low subsonic: Mach <= 0.5. */
+    walk_number(w, f[4], "alpha_mach", false, 0.0, 0.5, &r->alpha_mach);
+}
+
+/* Without a sweep in the request: Mach 0.1 to 2.0 by 0.1 and 0 to 10 degrees
+ * by 2, the range most vehicles fly and the paper's angle data cover. */
+static void default_conditions(aerod_request *r)
+{
+    if (r->n_mach == 0)
+        for (r->n_mach = 0; r->n_mach < 20; ++r->n_mach)
+            r->mach[r->n_mach] = 0.1 * (double)(r->n_mach + 1);
+    if (r->n_alpha == 0)
+        for (r->n_alpha = 0; r->n_alpha < 6; ++r->n_alpha)
+            r->alpha_deg[r->n_alpha] = 2.0 * (double)r->n_alpha;
 }
 
 static void read_launch(walk *w, const cJSON *obj, aerod_request *r)
@@ -337,6 +351,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     memset(req, 0, sizeof *req);
     errs->n = errs->total = 0;
     req->unit = aerod_unit_default();
+    req->alpha_mach = 0.3;
 
     size_t at = 0;
     const char *lex = aerod_json_lex_check(text, len, &at);
@@ -378,6 +393,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     cJSON_Delete(root);
     if (errs->total)
         return false;
+    default_conditions(req);
     /* Shape and types are right: now the physics' own rules. */
     aerod_vehicle_errors(req, errs);
     return errs->total == 0;

@@ -159,42 +159,6 @@ void aerod_write_barrowman(jw *w, const aerod_request *r, const aero_geometry *g
     jw_object_end(w);
 }
 
-static void warning(jw *w, const char *code, const char *severity, const char *pointer,
-                    const char *message)
-{
-    jw_object(w);
-    jw_kstring(w, "code", code);
-    jw_kstring(w, "severity", severity);
-    jw_kstring(w, "message", message);
-    jw_kstring(w, "pointer", pointer);
-    jw_object_end(w);
-}
-
-void aerod_write_warnings(jw *w, const aerod_request *r, const aero_geometry *g)
-{
-    (void)g;
-    jw_key(w, "warnings");
-    jw_array(w);
-    for (size_t i = 0; i < r->vehicle.n_fin_sets; ++i) {
-        const aero_fin_set *f = &r->vehicle.fin_sets[i];
-        char ptr[64], msg[256];
-        snprintf(ptr, sizeof ptr, "/vehicle/fin_sets/%zu/count", i);
-        if (f->count <= 2) {
-            snprintf(msg, sizeof msg,
-                     "%d fin%s: the lift depends on the roll angle (none in the plane of the "
-                     "fins); CN_alpha is the average over roll",
-                     f->count, f->count == 1 ? "" : "s");
-            warning(w, "FINS_ROLL_DEPENDENT", "warning", ptr, msg);
-        } else if (f->count >= 5) {
-            snprintf(msg, sizeof msg,
-                     "%d fins: fin-fin interference factor %.3g applied (Niskanen, table 3.3)",
-                     f->count, aero_fin_fin_factor(f->count));
-            warning(w, "FIN_FIN_INTERFERENCE", "info", ptr, msg);
-        }
-    }
-    jw_array_end(w);
-}
-
 static void write_error(jw *w, const aerod_error *e)
 {
     jw_object(w);

@@ -12,8 +12,6 @@ void aerod_write_vehicle(jw *w, const aerod_request *req, const aero_geometry *g
 /* The "barrowman" object. */
 void aerod_write_barrowman(jw *w, const aerod_request *req, const aero_geometry *g,
                            const aero_barrowman_result *b);
-/* The "warnings" array. */
-void aerod_write_warnings(jw *w, const aerod_request *req, const aero_geometry *g);
 /* A whole error document: {"error": first, "errors": [all]}. */
 void aerod_write_errors(jw *w, const aerod_errors *errs);
 

@@ -105,6 +105,14 @@ void jw_number(jw *w, double v)
     put(w, buf, (size_t)n);
 }
 
+void jw_number_or_null(jw *w, double v)
+{
+    if (isfinite(v))
+        jw_number(w, v);
+    else
+        jw_null(w);
+}
+
 void jw_int(jw *w, long long v)
 {
     prefix(w);

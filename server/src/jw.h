@@ -26,6 +26,8 @@ void jw_array_end(jw *w);
 void jw_key(jw *w, const char *key);
 void jw_string(jw *w, const char *s);
 void jw_number(jw *w, double v);
+/* A number, or null where the value is intentionally unknown (NaN). */
+void jw_number_or_null(jw *w, double v);
 void jw_int(jw *w, long long v);
 void jw_bool(jw *w, bool v);
 void jw_null(jw *w);

@@ -24,6 +24,7 @@ typedef struct {
     double mach[AEROD_MAX_POINTS];
     size_t n_alpha;
     double alpha_deg[AEROD_MAX_POINTS];
+    double alpha_mach;          /* Mach of the angle-of-attack block, <= 0.5 */
     double altitude;            /* metres */
     aerod_power power;
     bool has_wind_speed;

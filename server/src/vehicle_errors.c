@@ -44,19 +44,19 @@ static const char *unit_text(show s, const aerod_unit *u)
     }
 }
 
-static void pointer_of(const aero_issue *is, char *buf, size_t cap)
+void aerod_part_pointer(aero_part part, size_t index, aero_field f, char *buf, size_t cap)
 {
-    const char *field = aero_field_name(is->field);
+    const char *field = aero_field_name(f);
     const char *sep = *field ? "/" : "";
-    switch (is->part) {
+    switch (part) {
     case AERO_PART_NOSE:
         snprintf(buf, cap, "/vehicle/nose%s%s", sep, field);
         break;
     case AERO_PART_BODY:
-        snprintf(buf, cap, "/vehicle/body/%zu%s%s", is->index, sep, field);
+        snprintf(buf, cap, "/vehicle/body/%zu%s%s", index, sep, field);
         break;
     case AERO_PART_FIN_SET:
-        snprintf(buf, cap, "/vehicle/fin_sets/%zu%s%s", is->index, sep, field);
+        snprintf(buf, cap, "/vehicle/fin_sets/%zu%s%s", index, sep, field);
         break;
     case AERO_PART_MASS:
         snprintf(buf, cap, "/vehicle/mass%s%s", sep, field);
@@ -110,7 +110,7 @@ void aerod_vehicle_errors(const aerod_request *req, aerod_errors *errs)
     size_t shown_n = n < AEROD_MAX_ERRORS ? n : AEROD_MAX_ERRORS;
     for (size_t i = 0; i < shown_n; ++i) {
         char ptr[AEROD_POINTER_MAX], more[160];
-        pointer_of(&issues[i], ptr, sizeof ptr);
+        aerod_part_pointer(issues[i].part, issues[i].index, issues[i].field, ptr, sizeof ptr);
         detail(&issues[i], req->unit, more, sizeof more);
         aerod_errors_add(errs, "invalid_vehicle", aero_rule_name(issues[i].rule), ptr, "%s%s",
                          aero_rule_text(issues[i].rule), more);

@@ -41,6 +41,24 @@ static inline aero_vehicle hpr_boattail(void)
     return v;
 }
 
+/* The Aspire fin on a tangent-ogive body inside every ESDU range: nose 0.4 m
+ * (4 calibres) on d = 0.1 m, cylinder 1.2 m (12 calibres); four fins of the
+ * DESIGN.md planform scaled to metres: C_R 0.208, C_T 0.068, s 0.140, 45 deg
+ * leading edge (unswept trailing edge), trailing edge at the aft end. */
+static inline aero_vehicle aspire_vehicle(void)
+{
+    aero_vehicle v = {0};
+    v.nose = (aero_nose){AERO_NOSE_TANGENT_OGIVE, false, 0.0, 0.40, 0.10};
+    v.n_body = 1;
+    v.body[0] = (aero_body){AERO_BODY_TUBE, 1.20, 0.10, 0.10};
+    v.n_fin_sets = 1;
+    v.fin_sets[0] = (aero_fin_set){4, 0.208, 0.068, 0.140, AERO_SWEEP_LENGTH, 0.140, true, 0.003,
+                                   AERO_FIN_SQUARE, 1.392};
+    v.mass.has_cg = true;
+    v.mass.cg = 0.95;
+    return v;
+}
+
 /* Multiplies every length by k. */
 static inline void scale_vehicle(aero_vehicle *v, double k)
 {

@@ -16,7 +16,7 @@ typedef struct {
     const double *y;
 } aero_table1;
 
-/* z(x, y) on a grid: z[i * ny + j] at (x[i], y[j]), both axes increasing. */
+/* z(x, y) on a grid: z[i * ny + j] at (x[i], y[j]), both axes strictly increasing. */
 typedef struct {
     const char *source;
     size_t nx, ny;
@@ -32,12 +32,13 @@ typedef struct {
     double lo, hi;    /* the table's extent on this axis */
 } aero_clamp;
 
-/* Interpolates t at x. Returns AERO_E_ARG for NULL arguments, a table with
- * fewer than two points, or a NaN input. clamp may be NULL only when the
- * caller has proved x inside the table. */
+/* Interpolates t at x. Returns AERO_E_ARG, writing nothing, for any NULL
+ * argument (the clamp report is required), a table with fewer than two
+ * points, or a NaN input. */
 aero_status aero_interp1(const aero_table1 *t, double x, double *out, aero_clamp *clamp);
 
-/* Bilinear interpolation of t at (x, y); one clamp report per axis. */
+/* Bilinear interpolation of t at (x, y); one clamp report per axis, both
+ * required. Errors as aero_interp1. */
 aero_status aero_interp2(const aero_table2 *t, double x, double y, double *out,
                          aero_clamp *clamp_x, aero_clamp *clamp_y);
 

@@ -1,0 +1,72 @@
+/* Linear and bilinear interpolation in the paper's tables (aero/interp.h).
+ * Every NULL pointer, including a clamp report, is an AERO_E_ARG: a caller
+ * must always learn whether its input left the table. On an error nothing is
+ * written. */
+#include <math.h>
+
+#include "aero/interp.h"
+
+static bool axis_ok(const double *x, size_t n, double v)
+{
+    return x != NULL && n >= 2 && !isnan(v);
+}
+
+/* v moved into [x[0], x[n-1]], with the report filled either way. */
+static double clamp_to(const double *x, size_t n, double v, aero_clamp *c)
+{
+    c->input = v;
+    c->lo = x[0];
+    c->hi = x[n - 1];
+    c->clamped = v < c->lo || v > c->hi;
+    return v < c->lo ? c->lo : v > c->hi ? c->hi : v;
+}
+
+/* The interval [x[i], x[i+1]] holding v (x[0] <= v <= x[n-1]) and v's
+ * fraction t of it. A breakpoint starts its interval (t = 0), the last one
+ * ends the last interval (t = 1), so breakpoints come back exactly. */
+static size_t locate(const double *x, size_t n, double v, double *t)
+{
+    size_t lo = 0, hi = n - 1;   /* x[lo] <= v <= x[hi] */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (x[mid] <= v)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *t = (v - x[lo]) / (x[lo + 1] - x[lo]);
+    return lo;
+}
+
+/* (1 - t) a + t b is exactly a at t = 0 and exactly b at t = 1, which keeps
+ * the interpolant continuous at every breakpoint. */
+static double lerp(double a, double b, double t)
+{
+    return (1.0 - t) * a + t * b;
+}
+
+aero_status aero_interp1(const aero_table1 *t, double x, double *out, aero_clamp *clamp)
+{
+    if (t == NULL || out == NULL || clamp == NULL || t->y == NULL || !axis_ok(t->x, t->n, x))
+        return AERO_E_ARG;
+    double f;
+    size_t i = locate(t->x, t->n, clamp_to(t->x, t->n, x, clamp), &f);
+    *out = lerp(t->y[i], t->y[i + 1], f);
+    return AERO_OK;
+}
+
+aero_status aero_interp2(const aero_table2 *t, double x, double y, double *out,
+                         aero_clamp *clamp_x, aero_clamp *clamp_y)
+{
+    if (t == NULL || out == NULL || clamp_x == NULL || clamp_y == NULL || t->z == NULL ||
+        !axis_ok(t->x, t->nx, x) || !axis_ok(t->y, t->ny, y))
+        return AERO_E_ARG;
+    double fx, fy;
+    size_t i = locate(t->x, t->nx, clamp_to(t->x, t->nx, x, clamp_x), &fx);
+    size_t j = locate(t->y, t->ny, clamp_to(t->y, t->ny, y, clamp_y), &fy);
+    const double *row0 = t->z + i * t->ny, *row1 = row0 + t->ny;
+    double lower = lerp(row0[j], row1[j], fx);        /* at y[j] */
+    double upper = lerp(row0[j + 1], row1[j + 1], fx);  /* at y[j + 1] */
+    *out = lerp(lower, upper, fy);
+    return AERO_OK;
+}

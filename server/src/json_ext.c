@@ -1,0 +1,175 @@
+#include "json_ext.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#define DEG(x) ((x) * 180.0 / 3.14159265358979323846)
+
+/* A column: one number per point, picked by an accessor. */
+typedef double (*column_fn)(const aero_extended_point *p, size_t i, const aerod_request *r);
+
+static void column(jw *w, const char *key, const aero_extended_point *pts, size_t n, size_t comp,
+                   column_fn f, const aerod_request *r)
+{
+    jw_key(w, key);
+    jw_array(w);
+    for (size_t k = 0; k < n; ++k)
+        jw_number_or_null(w, f(&pts[k], comp, r));
+    jw_array_end(w);
+}
+
+static double u(const aerod_request *r, double m) { return m / r->unit->metres; }
+
+static double col_mach(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->mach; }
+static double col_re(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->reynolds; }
+static double col_cn(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->cn_alpha; }
+static double col_cp(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; return u(r, p->cp); }
+static double col_cn_tol(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->cn_alpha_tolerance; }
+static double col_cp_tol(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; return u(r, p->cp_tolerance); }
+static double col_cn_inv(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->cn_alpha_inviscid; }
+static double col_cp_inv(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; return u(r, p->cp_inviscid); }
+static double col_sm(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin.calibers; }
+static double col_sm_pct(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin.percent_length; }
+static double col_sm_bo(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin_burnout.calibers; }
+static double col_sm_inv(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin_inviscid.calibers; }
+static double col_c_cn(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)r; return p->c[i].cn_alpha; }
+static double col_c_cp(const aero_extended_point *p, size_t i, const aerod_request *r) { return u(r, p->c[i].cp); }
+static double col_c_cn_tol(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)r; return p->c[i].cn_alpha_tolerance; }
+static double col_c_cp_tol(const aero_extended_point *p, size_t i, const aerod_request *r) { return u(r, p->c[i].cp_tolerance); }
+
+static void component_name(aero_ext_kind k, size_t index, char *buf, size_t cap)
+{
+    switch (k) {
+    case AERO_EXT_FOREBODY: snprintf(buf, cap, "forebody"); break;
+    case AERO_EXT_CROSSFLOW: snprintf(buf, cap, "crossflow"); break;
+    case AERO_EXT_VISCOUS_DISPLACEMENT: snprintf(buf, cap, "viscous_displacement"); break;
+    case AERO_EXT_VISCOUS_FRICTION: snprintf(buf, cap, "viscous_friction"); break;
+    case AERO_EXT_FIN_SET: snprintf(buf, cap, "fin_sets[%zu]", index); break;
+    case AERO_EXT_CARRY_OVER: snprintf(buf, cap, "carry_over[%zu]", index); break;
+    case AERO_EXT_BOATTAIL: snprintf(buf, cap, "boattail"); break;
+    case AERO_EXT_TRANSITION: snprintf(buf, cap, "transitions[%zu]", index); break;
+    }
+}
+
+static void write_fin_models(jw *w, const aero_extended_setup *s)
+{
+    jw_key(w, "fin_models");
+    jw_array(w);
+    for (size_t i = 0; i < s->n_fin_sets; ++i) {
+        const aero_ext_fin *f = &s->fins[i];
+        bool aspire = f->model == AERO_FIN_MODEL_ASPIRE;
+        char why[256];
+        snprintf(why, sizeof why,
+                 aspire ? "aspect ratio %.3g and taper %.3g are within %.0f %% and %.2g of the "
+                          "Aspire fin's 2.029 and 0.327: its ESDU tables apply"
+                        : "aspect ratio %.3g and taper %.3g are not the Aspire fin's (2.029 within "
+                          "%.0f %%, 0.327 within %.2g, unswept trailing edge): Diederich below "
+                          "Mach 0.9, linear theory above, a Hermite bridge between",
+                 f->aspect_ratio, f->taper, AERO_ASPIRE_AR_TOLERANCE * 100.0,
+                 AERO_ASPIRE_TAPER_TOLERANCE);
+        jw_object(w);
+        jw_kint(w, "fin_set", (long long)i);
+        jw_kstring(w, "model", aspire ? "aspire_esdu" : "general");
+        jw_kstring(w, "reason", why);
+        jw_knumber(w, "k_tb", f->k_tb);
+        jw_knumber(w, "mach_star", f->mach_star);
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+}
+
+static void write_alpha(jw *w, const aerod_request *r, const aero_extended_setup *s,
+                        const aero_extended_alpha_point *a, size_t n)
+{
+    jw_key(w, "alpha");
+    jw_object(w);
+    jw_knumber(w, "mach", s->alpha_mach);
+    jw_key(w, "alpha_deg");
+    jw_array(w);
+    for (size_t k = 0; k < n; ++k)
+        jw_number(w, DEG(a[k].alpha));
+    jw_array_end(w);
+    jw_key(w, "cn");
+    jw_array(w);
+    for (size_t k = 0; k < n; ++k)
+        jw_number(w, a[k].cn);
+    jw_array_end(w);
+    jw_key(w, "cp");
+    jw_array(w);
+    for (size_t k = 0; k < n; ++k)
+        jw_number(w, u(r, a[k].cp));
+    jw_array_end(w);
+    if (r->vehicle.mass.has_cg) {
+        jw_key(w, "static_margin_calibers");
+        jw_array(w);
+        for (size_t k = 0; k < n; ++k)
+            jw_number(w, a[k].margin.calibers);
+        jw_array_end(w);
+    }
+    jw_key(w, "components");
+    jw_array(w);
+    for (size_t i = 0; n > 0 && i < a[0].n; ++i) {
+        char name[32];
+        component_name(a[0].c[i].kind, a[0].c[i].index, name, sizeof name);
+        jw_object(w);
+        jw_kstring(w, "name", name);
+        jw_key(w, "cn");
+        jw_array(w);
+        for (size_t k = 0; k < n; ++k)
+            jw_number(w, a[k].c[i].cn_alpha);
+        jw_array_end(w);
+        jw_key(w, "cp");
+        jw_array(w);
+        for (size_t k = 0; k < n; ++k)
+            jw_number(w, u(r, a[k].c[i].cp));
+        jw_array_end(w);
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+    jw_object_end(w);
+}
+
+void aerod_write_extended(jw *w, const aerod_request *r, const aero_extended_setup *s,
+                          const aero_extended_point *p, size_t n,
+                          const aero_extended_alpha_point *apts, size_t n_apts)
+{
+    jw_key(w, "extended");
+    jw_object(w);
+    column(w, "mach", p, n, 0, col_mach, r);
+    column(w, "reynolds", p, n, 0, col_re, r);
+    column(w, "cn_alpha", p, n, 0, col_cn, r);
+    column(w, "cp", p, n, 0, col_cp, r);
+    column(w, "cn_alpha_tolerance", p, n, 0, col_cn_tol, r);
+    column(w, "cp_tolerance", p, n, 0, col_cp_tol, r);
+    if (r->vehicle.mass.has_cg) {
+        column(w, "static_margin_calibers", p, n, 0, col_sm, r);
+        column(w, "static_margin_percent", p, n, 0, col_sm_pct, r);
+    }
+    if (r->vehicle.mass.has_cg_burnout)
+        column(w, "static_margin_burnout_calibers", p, n, 0, col_sm_bo, r);
+    jw_key(w, "inviscid");
+    jw_object(w);
+    column(w, "cn_alpha", p, n, 0, col_cn_inv, r);
+    column(w, "cp", p, n, 0, col_cp_inv, r);
+    if (r->vehicle.mass.has_cg)
+        column(w, "static_margin_calibers", p, n, 0, col_sm_inv, r);
+    jw_object_end(w);
+    jw_key(w, "components");
+    jw_array(w);
+    for (size_t i = 0; n > 0 && i < p[0].n; ++i) {
+        char name[32];
+        component_name(p[0].c[i].kind, p[0].c[i].index, name, sizeof name);
+        jw_object(w);
+        jw_kstring(w, "name", name);
+        column(w, "cn_alpha", p, n, i, col_c_cn, r);
+        column(w, "cp", p, n, i, col_c_cp, r);
+        column(w, "cn_alpha_tolerance", p, n, i, col_c_cn_tol, r);
+        column(w, "cp_tolerance", p, n, i, col_c_cp_tol, r);
+        jw_object_end(w);
+    }
+    jw_array_end(w);
+    write_fin_models(w, s);
+    if (n_apts)
+        write_alpha(w, r, s, apts, n_apts);
+    jw_object_end(w);
+}

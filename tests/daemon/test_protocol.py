@@ -1,0 +1,285 @@
+"""Transport rules: error statuses, keep-alive, CORS, connection limits."""
+
+import http.client
+import os
+import threading
+import time
+
+from harness import Daemon, Reply, checked, connect, read_reply, request, wait_closed
+
+JSON = {"Content-Type": "application/json"}
+MAX_BODY = 262144  # the default of --max-body
+ALLOWED = "https://allowed.example"  # in the shared daemon's --cors-origin
+
+
+def example(ctx):
+    with open(os.path.join(ctx.data_dir, "alpha3.json"), "rb") as f:
+        return f.read()
+
+
+def head(method, path, headers):
+    lines = ["%s %s HTTP/1.1" % (method, path), "Host: 127.0.0.1"]
+    lines += ["%s: %s" % kv for kv in headers]
+    return ("\r\n".join(lines) + "\r\n\r\n").encode()
+
+
+def chunked(data, size=16384):
+    out = b""
+    for i in range(0, len(data), size):
+        piece = data[i:i + size]
+        out += b"%x\r\n" % len(piece) + piece + b"\r\n"
+    return out + b"0\r\n\r\n"
+
+
+def test_413_content_length(ctx):
+    """Rejected on the headers alone: the reply comes before any body byte."""
+    s = connect(ctx.shared().port, timeout=2)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Content-Length", str(MAX_BODY + 1))]))
+        r = read_reply(s, "POST", "/v1/analyze")
+    ctx.check_error(r, 413, "body_too_large", "")
+
+
+def test_413_chunked(ctx):
+    s = connect(ctx.shared().port)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Transfer-Encoding", "chunked")]))
+        s.sendall(chunked(b" " * (MAX_BODY + 40000)))
+        r = read_reply(s, "POST", "/v1/analyze")
+    ctx.check_error(r, 413, "body_too_large", "")
+
+
+def test_chunked_request_ok(ctx):
+    s = connect(ctx.shared().port)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Transfer-Encoding", "chunked")]))
+        s.sendall(chunked(example(ctx), size=100))
+        r = read_reply(s, "POST", "/v1/analyze")
+    assert r is not None and r.status == 200, r and (r.status, r.body[:200])
+    ctx.schemas.validate("analyze-response.json", r.json())
+
+
+def test_expect_100_continue(ctx):
+    """A client that waits for 100 Continue gets it, then the answer; an
+    oversized one gets 413 instead of 100."""
+    body = example(ctx)
+    s = connect(ctx.shared().port)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Content-Length", str(len(body))),
+                                               ("Expect", "100-continue")]))
+        interim = s.recv(4096)
+        assert interim.startswith(b"HTTP/1.1 100 "), interim
+        s.sendall(body)
+        r = read_reply(s, "POST", "/v1/analyze")
+    assert r is not None and r.status == 200, r and r.status
+    s = connect(ctx.shared().port, timeout=2)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Content-Length", str(MAX_BODY + 1)),
+                                               ("Expect", "100-continue")]))
+        ctx.check_error(read_reply(s, "POST", "/v1/analyze"), 413, "body_too_large", "")
+
+
+def test_chunked_far_over_limit_cut(ctx):
+    """More than twice the limit: the connection is dropped, the daemon lives."""
+    s = connect(ctx.shared().port)
+    with s:
+        s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json"),
+                                               ("Transfer-Encoding", "chunked")]))
+        try:
+            s.sendall(chunked(b" " * (3 * MAX_BODY)))
+        except (BrokenPipeError, ConnectionResetError):
+            pass
+        wait_closed(s, 3)
+    assert request(ctx.shared().port, "GET", "/healthz").status == 200
+
+
+def test_413_at_exact_limit(ctx):
+    """The limit itself is accepted (then fails as JSON, not as size)."""
+    r = request(ctx.shared().port, "POST", "/v1/analyze", b" " * MAX_BODY, JSON)
+    ctx.check_error(r, 400, "invalid_json", "")
+
+
+def test_415(ctx):
+    port = ctx.shared().port
+    body = example(ctx)
+    for headers in ({"Content-Type": "text/plain"}, {"Content-Type": "application/jsonx"},
+                    {"Content-Type": "application/x-www-form-urlencoded"}, {}):
+        r = request(port, "POST", "/v1/analyze", body, headers)
+        ctx.check_error(r, 415, "unsupported_media_type", "")
+
+
+def test_405_allow(ctx):
+    port = ctx.shared().port
+    cases = [("GET", "/v1/analyze", "POST, OPTIONS"), ("PUT", "/v1/validate", "POST, OPTIONS"),
+             ("DELETE", "/v1/analyze", "POST, OPTIONS"), ("POST", "/healthz", "GET, HEAD, OPTIONS"),
+             ("PUT", "/v1/version", "GET, HEAD, OPTIONS"),
+             ("POST", "/openapi.yaml", "GET, HEAD, OPTIONS"),
+             ("PATCH", "/v1/schemas/error", "GET, HEAD, OPTIONS"),
+             ("get", "/healthz", "GET, HEAD, OPTIONS")]
+    for method, path, allow in cases:
+        r = request(port, method, path, b"{}" if method != "GET" else None, JSON)
+        ctx.check_error(r, 405, "method_not_allowed", "")
+        assert r.header("Allow") == allow, (method, path, r.header("Allow"))
+
+
+def test_404(ctx):
+    port = ctx.shared().port
+    for method, path in (("GET", "/"), ("GET", "/nope"), ("POST", "/v1/analyze/"),
+                         ("POST", "/V1/ANALYZE"), ("GET", "/healthz/"), ("GET", "/v2/version")):
+        r = request(port, method, path, b"{}" if method == "POST" else None, JSON)
+        ctx.check_error(r, 404, "not_found", "")
+
+
+def test_400_transfer_encoding(ctx):
+    port = ctx.shared().port
+    for te in (["gzip"], ["chunked, gzip"], ["identity"], ["gzip, chunked"], ["chunked", "chunked"]):
+        s = connect(port, timeout=2)
+        with s:
+            s.sendall(head("POST", "/v1/analyze", [("Content-Type", "application/json")] +
+                           [("Transfer-Encoding", v) for v in te]) + b"2\r\n{}\r\n0\r\n\r\n")
+            r = read_reply(s, "POST", "/v1/analyze")
+        ctx.check_error(r, 400, "bad_transfer_encoding", "")
+
+
+def test_keep_alive(ctx):
+    """Many requests, successes and errors without a body, on one connection."""
+    conn = http.client.HTTPConnection("127.0.0.1", ctx.shared().port, timeout=5)
+    body = example(ctx)
+    steps = [("GET", "/healthz", None, 200), ("POST", "/v1/analyze", body, 200),
+             ("POST", "/v1/validate", body, 200), ("GET", "/v1/version", None, 200),
+             ("GET", "/openapi.yaml", None, 200), ("HEAD", "/healthz", None, 200),
+             ("POST", "/v1/analyze", b"{", 400), ("GET", "/nope", None, 404),
+             ("PUT", "/healthz", None, 405), ("OPTIONS", "/v1/analyze", None, 204),
+             ("GET", "/healthz", None, 200)]
+    try:
+        conn.connect()
+        sock = conn.sock
+        for i, (method, path, data, status) in enumerate(steps):
+            conn.request(method, path, body=data, headers=JSON if data is not None else {})
+            resp = conn.getresponse()
+            checked(path, Reply(resp.status, resp.headers, resp.read()))
+            assert resp.status == status, (i, method, path, resp.status)
+            assert not resp.will_close, (i, method, path, "server closed the connection")
+            assert conn.sock is sock, (i, method, path, "a new socket was opened")
+    finally:
+        conn.close()
+
+
+def test_idle_keep_alive_times_out(ctx):
+    s = connect(ctx.shared().port)
+    with s:
+        s.sendall(head("GET", "/healthz", []))
+        assert read_reply(s, "GET", "/healthz").status == 200
+        took = wait_closed(s, 4)
+    assert 1.0 <= took, "closed after %.2f s, before the 2 s timeout" % took
+
+
+def test_cors_preflight_allowed(ctx):
+    r = request(ctx.shared().port, "OPTIONS", "/v1/analyze", headers={
+        "Origin": ALLOWED, "Access-Control-Request-Method": "POST",
+        "Access-Control-Request-Headers": "content-type"})
+    assert r.status == 204 and r.body == b"", (r.status, r.body)
+    assert r.header("Access-Control-Allow-Origin") == ALLOWED, dict(r.headers)
+    assert "Origin" in (r.header("Vary") or ""), dict(r.headers)
+    assert "POST" in (r.header("Access-Control-Allow-Methods") or ""), dict(r.headers)
+    assert "content-type" in (r.header("Access-Control-Allow-Headers") or "").lower()
+    assert int(r.header("Access-Control-Max-Age") or 0) > 0, dict(r.headers)
+
+
+def test_cors_preflight_disallowed(ctx):
+    r = request(ctx.shared().port, "OPTIONS", "/v1/analyze", headers={
+        "Origin": "https://evil.example", "Access-Control-Request-Method": "POST"})
+    assert r.status == 204, r.status
+    assert r.header("Access-Control-Allow-Origin") is None, dict(r.headers)
+    assert r.header("Access-Control-Allow-Methods") is None, dict(r.headers)
+    assert "Origin" in (r.header("Vary") or ""), dict(r.headers)
+
+
+def test_cors_simple_requests(ctx):
+    port = ctx.shared().port
+    body = example(ctx)
+    r = request(port, "POST", "/v1/analyze", body, dict(JSON, Origin=ALLOWED))
+    assert r.status == 200 and r.header("Access-Control-Allow-Origin") == ALLOWED
+    r = request(port, "POST", "/v1/analyze", body, dict(JSON, Origin=ALLOWED + ".evil"))
+    assert r.status == 200 and r.header("Access-Control-Allow-Origin") is None
+    r = request(port, "GET", "/nope", headers={"Origin": ALLOWED})
+    assert r.status == 404 and r.header("Access-Control-Allow-Origin") == ALLOWED
+
+
+def test_cors_wildcard_and_default(ctx):
+    d = Daemon(ctx.binary, ["--quiet", "--cors-origin", "*"])
+    try:
+        r = request(d.port, "GET", "/healthz", headers={"Origin": "https://any.example"})
+        assert r.header("Access-Control-Allow-Origin") == "*", dict(r.headers)
+    finally:
+        d.kill()
+    d = Daemon(ctx.binary, ["--quiet"])
+    try:
+        r = request(d.port, "GET", "/healthz", headers={"Origin": ALLOWED})
+        assert r.header("Access-Control-Allow-Origin") is None and r.header("Vary") is None
+    finally:
+        d.kill()
+
+
+def test_concurrent_clients(ctx):
+    port = ctx.shared().port
+    body = example(ctx)
+    failures = []
+
+    def client():
+        conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+        try:
+            for _ in range(10):
+                conn.request("POST", "/v1/analyze", body=body, headers=JSON)
+                resp = conn.getresponse()
+                checked("/v1/analyze", Reply(resp.status, resp.headers, resp.read()))
+                if resp.status != 200:
+                    failures.append(resp.status)
+        except Exception as e:  # collected: the assertion below reports it
+            failures.append(repr(e))
+        finally:
+            conn.close()
+
+    threads = [threading.Thread(target=client) for _ in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(30)
+    assert not failures, failures[:5]
+
+
+def test_per_ip_limit(ctx):
+    d = Daemon(ctx.binary, ["--quiet", "--per-ip-limit", "2"])
+    try:
+        held = [connect(d.port), connect(d.port)]
+        for s in held:
+            s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n")
+        time.sleep(0.2)  # MHD has accepted both before the third
+        third = connect(d.port)
+        with third:
+            try:
+                third.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            wait_closed(third, 2)
+        for s in held:
+            s.sendall(b"\r\n")
+            assert read_reply(s, "GET", "/healthz").status == 200
+            s.close()
+    finally:
+        d.kill()
+
+
+def tests(ctx):
+    return [(f.__name__, f) for f in (
+        test_413_content_length, test_413_chunked, test_chunked_request_ok,
+        test_expect_100_continue, test_chunked_far_over_limit_cut,
+        test_413_at_exact_limit, test_415, test_405_allow, test_404, test_400_transfer_encoding,
+        test_keep_alive, test_idle_keep_alive_times_out, test_cors_preflight_allowed,
+        test_cors_preflight_disallowed, test_cors_simple_requests, test_cors_wildcard_and_default,
+        test_concurrent_clients, test_per_ip_limit)]

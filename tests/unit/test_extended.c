@@ -1,0 +1,379 @@
+/* The extended (ESDU-based) method: the paper's cross-checks, hand
+ * calculations, and the invariants of issue 4. */
+#include "test_util.h"
+
+#include "aero/aero.h"
+#include "aero/extended.h"
+#include "vehicles.h"
+
+typedef struct {
+    aero_vehicle v;
+    aero_geometry g;
+    aero_extended_setup s;
+    aero_note store[64];
+    aero_notes notes;
+} fixture;
+
+static void setup_vehicle(fixture *f, aero_vehicle v)
+{
+    f->v = v;
+    f->notes = (aero_notes){f->store, 64, 0, 0};
+    assert_int_equal(aero_geometry_compute(&f->v, &f->g), AERO_OK);
+    assert_int_equal(aero_extended_prepare(&f->v, &f->g, 0.0, 0.3, &f->s, &f->notes), AERO_OK);
+}
+
+static aero_extended_point at(fixture *f, double mach)
+{
+    aero_extended_point p;
+    assert_int_equal(aero_extended_at_mach(&f->s, &f->v, mach, &p, &f->notes), AERO_OK);
+    return p;
+}
+
+static const aero_ext_component *part(const aero_extended_point *p, aero_ext_kind k)
+{
+    for (size_t i = 0; i < p->n; ++i)
+        if (p->c[i].kind == k)
+            return &p->c[i];
+    fail_msg("component %d missing", (int)k);
+    return NULL;
+}
+
+static bool has_note(const fixture *f, aero_note_code code)
+{
+    for (size_t i = 0; i < f->notes.n; ++i)
+        if (f->notes.notes[i].code == code)
+            return true;
+    return false;
+}
+
+/* Forebody: CN_alpha0 = 2.0 at Mach 0 (the Barrowman value) and CP =
+ * 0.466 L_N up to Mach 1 (ESDU 89009 rows 0 and 1.0). */
+static void forebody_cross_checks(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    aero_extended_point p0 = at(&f, 0.0), p1 = at(&f, 1.0), p05 = at(&f, 0.5);
+    assert_rel(part(&p0, AERO_EXT_FOREBODY)->cn_alpha, 2.0, 1e-12);
+    assert_rel(part(&p0, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
+    assert_rel(part(&p05, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
+    assert_rel(part(&p1, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
+    /* ESDU 89008 at Mach 1.1 is 2.4 for every fineness, and the CN_alpha rise
+     * through the transonic zone is kept: 2.3 at Mach 1. */
+    aero_extended_point p11 = at(&f, 1.1);
+    assert_rel(part(&p11, AERO_EXT_FOREBODY)->cn_alpha, 2.4, 1e-12);
+    assert_rel(part(&p1, AERO_EXT_FOREBODY)->cn_alpha, 2.3, 1e-12);
+    /* Mach 2, L_N/d = 4 lies between the columns 3 (1.59) and 5 (2.6) of the
+     * CP table whose corrected headers are 1.5, 2, 3, 4, 5, 6, 7: column 4 is
+     * 2.1 calibres, so CP = 0.21 m. */
+    aero_extended_point p2 = at(&f, 2.0);
+    assert_rel(part(&p2, AERO_EXT_FOREBODY)->cp, 0.21, 1e-9);
+}
+
+/* The planform coefficients: 3.19 and 3.30 equal the tangent ogive's actual
+ * planform area and centroid, and C_PL, C_CL by hand. */
+static void planform_coefficients(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    aero_solid nose;
+    aero_nose_solid(&f.v.nose, &nose);
+    assert_rel(aero_tangent_ogive_cpf(4.0), nose.planform_area / (0.1 * 0.4), 1e-9);
+    assert_rel(aero_tangent_ogive_ccf(4.0), 2.0 * nose.planform_centroid / 0.4, 1e-9);
+    /* C_PL = C_Pf L_N/L + L_m/L (3.21); C_CL = 2 X_c / L of the whole planform. */
+    double L = 1.6, cpf = f.s.c_pf;
+    assert_rel(f.s.c_pl, cpf * 0.4 / L + 1.2 / L, 1e-12);
+    double xc = (nose.planform_area * nose.planform_centroid + 0.1 * 1.2 * 1.0) /
+                (nose.planform_area + 0.12);
+    assert_rel(f.s.c_cl, 2.0 * xc / L, 1e-9);
+    assert_rel(f.s.crossflow_cp, xc, 1e-9);
+}
+
+/* Crossflow at Mach 0.5: 4/pi (L/d) C_PL dC_NC/dalpha = 4/pi x 16 x C_PL x 0.068. */
+static void crossflow_by_hand(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    aero_extended_point p = at(&f, 0.5);
+    assert_rel(part(&p, AERO_EXT_CROSSFLOW)->cn_alpha, 4.0 / PI * 16.0 * f.s.c_pl * 0.068, 1e-12);
+}
+
+/* Aspire fin: Mach 1.1117 from 3.43; the fin CN_alpha0 at Mach 0,
+ * re-referenced by 3.35 (x 2 A / S), within 1.5 % of Barrowman's 3.8 for
+ * four fins; fin CP 0.47 root chords against Barrowman's 0.46. */
+static void aspire_fin_cross_checks(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    assert_int_equal(f.s.fins[0].model, AERO_FIN_MODEL_ASPIRE);
+    assert_true(has_note(&f, AERO_NOTE_FIN_MODEL_ASPIRE));
+    assert_near(f.s.fins[0].mach_star, 1.1117, 5e-4);
+    aero_extended_point p = at(&f, 0.0);
+    const aero_ext_component *fin = part(&p, AERO_EXT_FIN_SET);
+    double esdu = fin->cn_alpha / f.s.fins[0].k_tb;   /* without interference */
+    /* 2.50 x 2 x 0.01932 / (pi 0.1^2 / 4) = 12.3013 */
+    assert_rel(esdu, 2.50 * 2.0 * 0.01932 / (PI * 0.0025), 1e-3);
+    aero_geometry g = f.g;
+    aero_barrowman_result b;
+    assert_int_equal(aero_barrowman(&f.v, &g, &b), AERO_OK);
+    double barrowman = b.components[1].cn_alpha / b.components[1].interference;
+    assert_true(fabs(esdu / barrowman - 1.0) < 0.015);
+    assert_near((fin->cp - 1.392) / 0.208, 0.47, 1e-9);
+    assert_near((b.components[1].cp - 1.392) / 0.208, 0.46, 0.005);
+}
+
+/* Interference: K_T(B) + K_B(T) = (1 + r/(s+r))^2 subsonic (3.41), and
+ * K_T(B) = 1 + A (r/(s+r)) (3.40). Here r/(s+r) = 0.05/0.19 = 0.263158,
+ * A between 0.80 (0.20) and 0.85 (0.35): 0.821053, K_T(B) = 1.216066. */
+static void interference(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    double x = 0.05 / 0.19;
+    assert_rel(f.s.fins[0].k_tb, 1.0 + (0.80 + (0.85 - 0.80) * (x - 0.20) / 0.15) * x, 1e-12);
+    assert_rel(f.s.fins[0].k_tb, 1.216066, 1e-6);
+    for (double m = 0.0; m < 1.0; m += 0.1) {
+        aero_extended_point p = at(&f, m);
+        assert_rel(f.s.fins[0].k_tb + p.k_bt[0], (1.0 + x) * (1.0 + x), 1e-12);
+        /* the carry-over is K_B(T) times the fins' own lift (3.38) */
+        assert_rel(part(&p, AERO_EXT_CARRY_OVER)->cn_alpha,
+                   p.k_bt[0] / f.s.fins[0].k_tb * part(&p, AERO_EXT_FIN_SET)->cn_alpha, 1e-12);
+    }
+}
+
+/* The Aspire vehicle with fins of 0.6 the size (same planform), trailing
+ * edge at the aft end: a margin near 2.5 calibres, typical of club vehicles. */
+static aero_vehicle small_fin_vehicle(void)
+{
+    aero_vehicle v = aspire_vehicle();
+    aero_fin_set *f = &v.fin_sets[0];
+    f->root_chord *= 0.6;
+    f->tip_chord *= 0.6;
+    f->span *= 0.6;
+    f->sweep *= 0.6;
+    f->position = 1.6 - f->root_chord;
+    return v;
+}
+
+/* Section 4's comparison at low speed: ESDU without the viscous terms is more
+ * stable than Barrowman (3.41 is 3.9 squared: the fins and their carry-over
+ * lift (1 + r/(s+r)) times Barrowman's), and the viscous terms bring it back
+ * close to Barrowman. The paper's "about one calibre" is for its vehicle: the
+ * gain depends on the fins' share of the lift, and the crossflow term, which
+ * Barrowman has not, takes part of it back (here +0.25 calibre net). */
+static void esdu_versus_barrowman_margin(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, small_fin_vehicle());
+    aero_extended_point p = at(&f, 0.1);
+    aero_barrowman_result b;
+    assert_int_equal(aero_barrowman(&f.v, &f.g, &b), AERO_OK);
+    double inviscid_gain = p.margin_inviscid.calibers - b.margin.calibers;
+    double viscous_gap = p.margin.calibers - b.margin.calibers;
+    print_message("Barrowman %.3f, ESDU inviscid %.3f, ESDU viscous %.3f cal\n",
+                  b.margin.calibers, p.margin_inviscid.calibers, p.margin.calibers);
+    assert_true(inviscid_gain > 0.1 && inviscid_gain < 1.5);
+    assert_true(fabs(viscous_gap) < 0.5 * inviscid_gain);
+    /* the fins' lift with carry-over against Barrowman's: (1 + x)^2 / (1 + x) */
+    double x = f.s.fins[0].r_over_sr;
+    assert_rel((f.s.fins[0].k_tb + p.k_bt[0]) / (1.0 + x), 1.0 + x, 1e-12);
+    assert_true(1.0 + x > 1.25);   /* "about 30 % more" */
+}
+
+/* CN is odd in alpha, component by component (boat-tail terms included). */
+static void odd_in_alpha(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, hpr_boattail());
+    for (double deg = 1.0; deg <= 30.0; deg += 3.7) {
+        aero_extended_alpha_point up, down;
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, deg * PI / 180.0, &up, &f.notes), AERO_OK);
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, -deg * PI / 180.0, &down, &f.notes), AERO_OK);
+        assert_rel(down.cn, -up.cn, 1e-12);
+        assert_rel(down.cp, up.cp, 1e-12);
+        for (size_t i = 0; i < up.n; ++i)
+            assert_near(down.c[i].cn_alpha, -up.c[i].cn_alpha, 1e-12 * fabs(up.c[i].cn_alpha) + 1e-15);
+    }
+}
+
+/* The CP moves forward with angle of attack (the paper, "Extending the
+ * Barrowman results"): the crossflow lift, quadratic in alpha, grows ahead of
+ * the fins. Up to 10 degrees the Aspire fin's CN table rises faster than
+ * linearly (2.58 per radian at 2 deg, 2.81 at 10) and moves the CP aft by
+ * 6 mm; from there on the CP moves forward at every step, and at 20 deg it
+ * lies 24 mm ahead of its zero-angle position. */
+static void cp_moves_forward_with_angle(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    aero_extended_alpha_point a0, a;
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 0.0, &a0, &f.notes), AERO_OK);
+    double last = 1e9;
+    for (int deg = 10; deg <= 20; deg += 2) {
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, deg * PI / 180.0, &a, &f.notes), AERO_OK);
+        assert_true(a.cp < last);
+        last = a.cp;
+    }
+    assert_true(a.cp < a0.cp);
+    assert_true(a.margin.calibers < a0.margin.calibers);
+}
+
+/* The CP is continuous in alpha at zero (the limit of the angle formulas);
+ * the boat-tail's sin^0.6 term has an infinite slope there, so the check is
+ * made at 2e-9 rad. */
+static void alpha_zero_is_the_limit(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, hpr_boattail());
+    aero_extended_alpha_point a0, a1;
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 0.0, &a0, &f.notes), AERO_OK);
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 2e-9, &a1, &f.notes), AERO_OK);
+    assert_near(a0.cn, 0.0, 0.0);
+    assert_near(a0.cp, a1.cp, 1e-6);
+}
+
+/* Continuity across every Mach breakpoint of the tables, except where the
+ * method itself switches: K_B(T) at the Mach of 3.43 (3.41 below, the
+ * supersonic graphs above). */
+static void continuity_in_mach(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    const double bps[] = {0.17, 0.3, 0.5, 0.67, 0.8, 0.87, 0.9, 0.97, 1.0, 1.05, 1.1, 1.2,
+                          1.24, 1.4, 1.403, 1.5, 1.78, 2.0, 2.2, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0};
+    for (size_t i = 0; i < sizeof bps / sizeof bps[0]; ++i) {
+        aero_extended_point lo = at(&f, bps[i] - 1e-9), hi = at(&f, bps[i] + 1e-9);
+        for (size_t k = 0; k < lo.n; ++k) {
+            if (lo.c[k].kind == AERO_EXT_CARRY_OVER && fabs(bps[i] - f.s.fins[0].mach_star) < 1e-3)
+                continue;
+            assert_near(hi.c[k].cn_alpha, lo.c[k].cn_alpha, 1e-6);
+            assert_near(hi.c[k].cp, lo.c[k].cp, 1e-6);
+        }
+    }
+    /* the documented jump at M* (graphs vs 3.41): present, and bounded */
+    double ms = f.s.fins[0].mach_star;
+    aero_extended_point lo = at(&f, ms - 1e-9), hi = at(&f, ms + 1e-9);
+    print_message("K_B(T) at M* %.4f: %.4f below, %.4f above\n", ms, lo.k_bt[0], hi.k_bt[0]);
+    assert_true(fabs(hi.k_bt[0] - lo.k_bt[0]) < 0.5);
+}
+
+/* Scaling the vehicle leaves the coefficients unchanged at equal Reynolds
+ * number (the viscosity scaled with the length). */
+static void scale_invariance(void **state)
+{
+    (void)state;
+    fixture a, b;
+    setup_vehicle(&a, hpr_boattail());
+    aero_vehicle big = hpr_boattail();
+    scale_vehicle(&big, 7.0);
+    setup_vehicle(&b, big);
+    b.s.air.dynamic_viscosity *= 7.0;
+    for (double m = 0.1; m < 4.0; m += 0.37) {
+        aero_extended_point pa = at(&a, m), pb = at(&b, m);
+        assert_rel(pb.reynolds, pa.reynolds, 1e-9);
+        assert_rel(pb.cn_alpha, pa.cn_alpha, 1e-9);
+        assert_rel(pb.cp / 7.0, pa.cp, 1e-9);
+    }
+}
+
+/* The general fin model against the Aspire tables: at Mach 0 and from Mach
+ * 1.78 (supersonic leading edge) within the ESDU +-15 %, and its CP within
+ * +-0.05 root chords at every row. */
+static void general_model_against_aspire(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, aspire_vehicle());
+    const aero_ext_fin *e = &f.s.fins[0];
+    const double mach[] = {0.0, 0.67, 0.87, 1.78, 2.21, 2.66, 3.12, 3.59, 4.07, 4.55, 5.03, 5.51, 6.0};
+    const double cna[] = {2.50, 2.69, 2.92, 2.48, 1.93, 1.57, 1.31, 1.13, 0.98, 0.89, 0.81, 0.73, 0.67};
+    for (size_t i = 0; i < sizeof mach / sizeof mach[0]; ++i) {
+        double g = aero_general_fin_cna(mach[i], e->aspect_ratio, e->cos_mid, e->tan_le, e->tip_loss);
+        assert_rel(g, cna[i], 0.15);
+    }
+    const double cpm[] = {0.0, 0.67, 0.87, 0.97, 1.11, 1.24, 1.40, 1.78, 2.21, 3.12, 6.0};
+    const double cpv[] = {0.47, 0.47, 0.46, 0.50, 0.54, 0.57, 0.59, 0.61, 0.63, 0.63, 0.64};
+    for (size_t i = 0; i < sizeof cpm / sizeof cpm[0]; ++i)
+        assert_near(aero_general_fin_cp(cpm[i], e->cp_sub, e->cp_centroid), cpv[i], 0.05);
+    /* the transonic rise: a peak above both the Mach 0.9 and the Mach 1.6 values */
+    double peak = aero_general_fin_cna(1.15, e->aspect_ratio, e->cos_mid, e->tan_le, e->tip_loss);
+    assert_true(peak > aero_general_fin_cna(0.9, e->aspect_ratio, e->cos_mid, e->tan_le, e->tip_loss));
+    assert_true(peak > aero_general_fin_cna(1.7, e->aspect_ratio, e->cos_mid, e->tan_le, e->tip_loss));
+}
+
+/* At Mach 0 the general model is Barrowman's 3.8 exactly (Diederich's
+ * formula reduces to it). */
+static void general_model_is_barrowman_at_mach_0(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, alpha3());
+    assert_int_equal(f.s.fins[0].model, AERO_FIN_MODEL_GENERAL);
+    aero_extended_point p = at(&f, 0.0);
+    aero_barrowman_result b;
+    assert_int_equal(aero_barrowman(&f.v, &f.g, &b), AERO_OK);
+    double fins = part(&p, AERO_EXT_FIN_SET)->cn_alpha / f.s.fins[0].k_tb;
+    assert_rel(fins, b.components[1].cn_alpha / b.components[1].interference, 1e-12);
+}
+
+/* Boat-tail: 3.10 below Mach 1, 3.33 with A of 3.34 above, continuous at 1.
+ * hpr_boattail: d_R/d = 0.8, L_T/d = 1: A = -1.3 + 6.35 - 7.85 = -2.8;
+ * at Mach 2: 0.36 (-0.6 - 1.4 exp(-2.8)) = -0.228224. */
+static void boattail_by_hand(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, hpr_boattail());
+    aero_extended_point p05 = at(&f, 0.5), p2 = at(&f, 2.0);
+    assert_rel(part(&p05, AERO_EXT_BOATTAIL)->cn_alpha, -0.72, 1e-12);
+    assert_rel(part(&p2, AERO_EXT_BOATTAIL)->cn_alpha, 0.36 * (-0.6 - 1.4 * exp(-2.8)), 1e-12);
+    assert_rel(part(&p2, AERO_EXT_BOATTAIL)->cp, 1.9481481, 1e-7);
+}
+
+/* Applicability: out-of-range inputs give notes naming sheet and value. */
+static void applicability_notes(void **state)
+{
+    (void)state;
+    fixture f;
+    setup_vehicle(&f, alpha3());   /* L_N/d 2.9, cylinder 9.6 calibres: 89008 wants 10-20 */
+    assert_true(has_note(&f, AERO_NOTE_BODY_LENGTH));
+    assert_true(has_note(&f, AERO_NOTE_FIN_MODEL_GENERAL));
+    at(&f, 5.5);
+    assert_true(has_note(&f, AERO_NOTE_MACH_RANGE));
+    assert_true(has_note(&f, AERO_NOTE_TABLE_CLAMPED));
+    fixture h;
+    aero_vehicle v = hpr_boattail();
+    setup_vehicle(&h, v);
+    assert_true(has_note(&h, AERO_NOTE_NOSE_NOT_TANGENT_OGIVE));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(forebody_cross_checks),
+        cmocka_unit_test(planform_coefficients),
+        cmocka_unit_test(crossflow_by_hand),
+        cmocka_unit_test(aspire_fin_cross_checks),
+        cmocka_unit_test(interference),
+        cmocka_unit_test(esdu_versus_barrowman_margin),
+        cmocka_unit_test(odd_in_alpha),
+        cmocka_unit_test(cp_moves_forward_with_angle),
+        cmocka_unit_test(alpha_zero_is_the_limit),
+        cmocka_unit_test(continuity_in_mach),
+        cmocka_unit_test(scale_invariance),
+        cmocka_unit_test(general_model_against_aspire),
+        cmocka_unit_test(general_model_is_barrowman_at_mach_0),
+        cmocka_unit_test(boattail_by_hand),
+        cmocka_unit_test(applicability_notes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
