@@ -1,2 +1,5 @@
-add_executable(bench_barrowman bench_barrowman.c)
-target_link_libraries(bench_barrowman PRIVATE aero_core_static aerod_warnings)
+# Micro-benchmarks of the core (not tests: run by hand, figures in README).
+foreach(name barrowman extended)
+  add_executable(bench_${name} bench_${name}.c)
+  target_link_libraries(bench_${name} PRIVATE aero_core_static aerod_warnings)
+endforeach()

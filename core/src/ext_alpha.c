@@ -17,15 +17,12 @@ static double aspire_cn(double alpha_deg, const aero_lookup_ctx *c)
 }
 
 aero_status aero_extended_at_alpha(const aero_extended_setup *s, const aero_vehicle *v,
-                                   double alpha, aero_extended_alpha_point *out,
-                                   aero_notes *notes)
+                                   const aero_extended_point *base, double alpha,
+                                   aero_extended_alpha_point *out, aero_notes *notes)
 {
-    if (!s || !v || !out || !(fabs(alpha) <= 0.5 * PI))
+    if (!s || !v || !base || !out || !(fabs(alpha) <= 0.5 * PI) || base->mach != s->alpha_mach)
         return AERO_E_ARG;
-    aero_extended_point z;
-    aero_status st = aero_extended_at_mach(s, v, s->alpha_mach, &z, notes);
-    if (st != AERO_OK)
-        return st;
+    const aero_extended_point z = *base;
     out->alpha = alpha;
     out->n = z.n;
     /* At zero angle every C_N is zero and the CP is their limit: evaluate the

@@ -2,8 +2,8 @@
 
 #include <math.h>
 
-static void clamp_note(const aero_table1 *t1, const aero_table2 *t2, const char *param,
-                       const aero_clamp *cl, const aero_lookup_ctx *c)
+static void clamp_note(const char *source, const char *param, const aero_clamp *cl,
+                       const aero_lookup_ctx *c)
 {
     if (!cl->clamped)
         return;
@@ -13,7 +13,7 @@ static void clamp_note(const aero_table1 *t1, const aero_table2 *t2, const char 
     n.part = c->part;
     n.index = c->index;
     n.field = c->field;
-    n.source = t1 ? t1->source : t2->source;
+    n.source = source;
     n.parameter = param;
     n.value = cl->input;
     n.lo = cl->lo;
@@ -31,7 +31,7 @@ double aero_lookup1(const aero_table1 *t, double x, const char *param, const aer
     aero_clamp cl;
     if (aero_interp1(t, x, &y, &cl) != AERO_OK)
         return NAN;
-    clamp_note(t, NULL, param, &cl, c);
+    clamp_note(t->source, param, &cl, c);
     return y;
 }
 
@@ -42,8 +42,8 @@ double aero_lookup2(const aero_table2 *t, double x, const char *param_x, double 
     aero_clamp cx, cy;
     if (aero_interp2(t, x, y, &z, &cx, &cy) != AERO_OK)
         return NAN;
-    clamp_note(NULL, t, param_x, &cx, c);
-    clamp_note(NULL, t, param_y, &cy, c);
+    clamp_note(t->source, param_x, &cx, c);
+    clamp_note(t->source, param_y, &cy, c);
     return z;
 }
 

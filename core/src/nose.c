@@ -65,11 +65,17 @@ static double arc_radius(const arc *a, double x)
     return a->yc + sqrt(fmax(a->rho * a->rho - u * u, 0.0));
 }
 
+/* Haack profile in th, x = L (1 - cos th) / 2. */
+static double haack_radius_theta(double R, double th, double C)
+{
+    double s = sin(th);
+    double v = th - s * cos(th) + C * s * s * s;   /* sin 2th / 2 = sin th cos th */
+    return R / sqrt(PI) * sqrt(fmax(v, 0.0));
+}
+
 static double haack_radius(double R, double xi, double C)
 {
-    double th = acos(1.0 - 2.0 * xi);
-    double v = th - 0.5 * sin(2.0 * th) + C * pow(sin(th), 3.0);
-    return R / sqrt(PI) * sqrt(fmax(v, 0.0));
+    return haack_radius_theta(R, acos(1.0 - 2.0 * xi), C);
 }
 
 double aero_nose_radius(const aero_nose *nose, double x)
@@ -113,14 +119,14 @@ static double rx_of_x(double x, const void *ctx) { return aero_nose_radius(ctx, 
 static double haack_r_dth(double th, const void *ctx)
 {
     const aero_nose *n = ctx;
-    double x = 0.5 * n->length * (1.0 - cos(th));
-    return aero_nose_radius(n, x) * 0.5 * n->length * sin(th);
+    double r = haack_radius_theta(0.5 * n->diameter, th, aero_nose_effective_parameter(n));
+    return r * 0.5 * n->length * sin(th);
 }
 static double haack_rx_dth(double th, const void *ctx)
 {
     const aero_nose *n = ctx;
     double x = 0.5 * n->length * (1.0 - cos(th));
-    return aero_nose_radius(n, x) * x * 0.5 * n->length * sin(th);
+    return haack_r_dth(th, ctx) * x;
 }
 
 static aero_status solid_from_moments(double volume, double int_r, double int_rx,
@@ -205,8 +211,8 @@ aero_status aero_nose_solid(const aero_nose *nose, aero_solid *out)
          * th - sin 2th / 2 + C sin^3 th against sin th over [0, pi] is
          * pi + 3 pi C / 8, so V = pi R^2 L (1 + 3C/8) / 2. The planform has no
          * closed form: integrate in th, where the profile is smooth. */
-        double ir = aero_integrate(haack_r_dth, nose, 0.0, PI, 1e-13 * R * L);
-        double irx = aero_integrate(haack_rx_dth, nose, 0.0, PI, 1e-13 * R * L * L);
+        double ir = aero_integrate(haack_r_dth, nose, 0.0, PI, 1e-9 * R * L);
+        double irx = aero_integrate(haack_rx_dth, nose, 0.0, PI, 1e-9 * R * L * L);
         return solid_from_moments(0.5 * PI * R * R * L * (1.0 + 3.0 * p / 8.0), ir, irx, out);
     }
     default:

@@ -68,8 +68,12 @@ static int run_methods(aerod_route route, const aerod_request *req, analysis *a,
     aero_status st = aero_barrowman(v, &a->g, &a->b);
     for (size_t i = 0; st == AERO_OK && i < req->n_mach; ++i)
         st = aero_extended_at_mach(&a->s, v, req->mach[i], &a->mach[i], &a->notes);
+    aero_extended_point base;
+    if (st == AERO_OK && req->n_alpha)
+        st = aero_extended_at_mach(&a->s, v, a->s.alpha_mach, &base, &a->notes);
     for (size_t i = 0; st == AERO_OK && i < req->n_alpha; ++i)
-        st = aero_extended_at_alpha(&a->s, v, req->alpha_deg[i] * 3.14159265358979323846 / 180.0,
+        st = aero_extended_at_alpha(&a->s, v, &base,
+                                    req->alpha_deg[i] * 3.14159265358979323846 / 180.0,
                                     &a->alpha[i], &a->notes);
     if (st == AERO_E_DEGENERATE)
         return degenerate(out);

@@ -14,13 +14,14 @@ static aero_barrowman_result run(const aero_vehicle *v)
     return r;
 }
 
-static const aero_component_result *find(const aero_barrowman_result *r, aero_component_kind k)
+static aero_component_result find(const aero_barrowman_result *r, aero_component_kind k)
 {
     for (size_t i = 0; i < r->n_components; ++i)
         if (r->components[i].kind == k)
-            return &r->components[i];
+            return r->components[i];
     fail_msg("component %d not found", (int)k);
-    return NULL;
+    aero_component_result none = {0};
+    return none;
 }
 
 /* alpha3 by hand (d = 0.024, r = 0.012):
@@ -38,14 +39,14 @@ static void alpha3_by_hand(void **state)
     (void)state;
     aero_vehicle v = alpha3();
     aero_barrowman_result r = run(&v);
-    const aero_component_result *nose = find(&r, AERO_COMP_NOSE);
-    const aero_component_result *fins = find(&r, AERO_COMP_FIN_SET);
-    assert_rel(nose->cn_alpha, 2.0, 1e-12);
-    assert_rel(nose->cp, 0.03262, 1e-9);
-    assert_rel(fins->interference, 1.193548, 1e-6);
-    assert_rel(fins->cn_alpha / fins->interference, 19.87773, 1e-6);
-    assert_rel(fins->cn_alpha, 23.72503, 1e-6);
-    assert_rel(fins->cp, 0.269375, 1e-9);
+    aero_component_result nose = find(&r, AERO_COMP_NOSE);
+    aero_component_result fins = find(&r, AERO_COMP_FIN_SET);
+    assert_rel(nose.cn_alpha, 2.0, 1e-12);
+    assert_rel(nose.cp, 0.03262, 1e-9);
+    assert_rel(fins.interference, 1.193548, 1e-6);
+    assert_rel(fins.cn_alpha / fins.interference, 19.87773, 1e-6);
+    assert_rel(fins.cn_alpha, 23.72503, 1e-6);
+    assert_rel(fins.cp, 0.269375, 1e-9);
     assert_rel(r.cn_alpha, 25.72503, 1e-6);
     assert_rel(r.cp, 0.2509684, 1e-6);
     assert_true(r.margin.valid);
@@ -68,11 +69,11 @@ static void nose_cross_checks(void **state)
             v.nose.shape_parameter = 1.5;
         }
         aero_barrowman_result r = run(&v);
-        assert_rel(find(&r, AERO_COMP_NOSE)->cn_alpha, 2.0, 1e-12);
+        assert_rel(find(&r, AERO_COMP_NOSE).cn_alpha, 2.0, 1e-12);
         if (s == AERO_NOSE_TANGENT_OGIVE)
-            assert_near(find(&r, AERO_COMP_NOSE)->cp / v.nose.length, 0.466, 5e-4);
+            assert_near(find(&r, AERO_COMP_NOSE).cp / v.nose.length, 0.466, 5e-4);
         if (s == AERO_NOSE_CONICAL)
-            assert_rel(find(&r, AERO_COMP_NOSE)->cp, 2.0 / 3.0 * v.nose.length, 1e-12);
+            assert_rel(find(&r, AERO_COMP_NOSE).cp, 2.0 / 3.0 * v.nose.length, 1e-12);
     }
 }
 
@@ -83,7 +84,7 @@ static void volume_formula_von_karman(void **state)
     (void)state;
     aero_vehicle v = hpr_boattail();
     aero_barrowman_result r = run(&v);
-    assert_rel(find(&r, AERO_COMP_NOSE)->cp, 0.25, 1e-9);
+    assert_rel(find(&r, AERO_COMP_NOSE).cp, 0.25, 1e-9);
 }
 
 /* 3.8 for three and four fins: the 4n numerator makes three fins exactly 3/4
@@ -94,10 +95,10 @@ static void three_fins_are_three_quarters(void **state)
     aero_vehicle v3 = alpha3(), v4 = alpha3();
     v4.fin_sets[0].count = 4;
     aero_barrowman_result r3 = run(&v3), r4 = run(&v4);
-    assert_rel(find(&r3, AERO_COMP_FIN_SET)->cn_alpha,
-               0.75 * find(&r4, AERO_COMP_FIN_SET)->cn_alpha, 1e-12);
+    assert_rel(find(&r3, AERO_COMP_FIN_SET).cn_alpha,
+               0.75 * find(&r4, AERO_COMP_FIN_SET).cn_alpha, 1e-12);
     /* four fins by hand: 16 x 4.340278 / 2.620185 x 1.193548 = 31.63338 */
-    assert_rel(find(&r4, AERO_COMP_FIN_SET)->cn_alpha, 31.63338, 1e-6);
+    assert_rel(find(&r4, AERO_COMP_FIN_SET).cn_alpha, 31.63338, 1e-6);
 }
 
 /* 5..8 fins: (n/2) x one fin x the fin-fin factor. */
@@ -108,13 +109,13 @@ static void many_fins(void **state)
     aero_vehicle v4 = alpha3();
     v4.fin_sets[0].count = 4;
     aero_barrowman_result r4 = run(&v4);
-    double cn4 = find(&r4, AERO_COMP_FIN_SET)->cn_alpha;
+    double cn4 = find(&r4, AERO_COMP_FIN_SET).cn_alpha;
     for (int n = 5; n <= 8; ++n) {
         aero_vehicle v = alpha3();
         v.fin_sets[0].count = n;
         aero_barrowman_result r = run(&v);
         assert_rel(aero_fin_fin_factor(n), factor[n - 5], 1e-12);
-        assert_rel(find(&r, AERO_COMP_FIN_SET)->cn_alpha, cn4 * n / 4.0 * factor[n - 5], 1e-12);
+        assert_rel(find(&r, AERO_COMP_FIN_SET).cn_alpha, cn4 * n / 4.0 * factor[n - 5], 1e-12);
     }
     assert_rel(aero_fin_fin_factor(4), 1.0, 0.0);
 }
@@ -160,10 +161,10 @@ static void boattail_moves_cp_forward(void **state)
     without.body[1] = (aero_body){AERO_BODY_TUBE, 0.10, 0.10, 0.10};
     aero_barrowman_result rw = run(&with), rn = run(&without);
     assert_true(rw.cp < rn.cp);
-    const aero_component_result *bt = find(&rw, AERO_COMP_BOATTAIL);
-    assert_rel(bt->cn_alpha, -0.72, 1e-12);
-    assert_rel(bt->cp, 1.9481481, 1e-7);
-    assert_int_equal(bt->body_index, 1);
+    aero_component_result bt = find(&rw, AERO_COMP_BOATTAIL);
+    assert_rel(bt.cn_alpha, -0.72, 1e-12);
+    assert_rel(bt.cp, 1.9481481, 1e-7);
+    assert_int_equal(bt.body_index, 1);
 }
 
 /* A transition whose diameters are equal contributes nothing. */
@@ -175,7 +176,7 @@ static void equal_transition_contributes_nothing(void **state)
     trans.body[0].length = 0.10;
     trans.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.13, 0.024, 0.024};
     aero_barrowman_result rt = run(&tube), rr = run(&trans);
-    assert_near(find(&rr, AERO_COMP_TRANSITION)->cn_alpha, 0.0, 1e-15);
+    assert_near(find(&rr, AERO_COMP_TRANSITION).cn_alpha, 0.0, 1e-15);
     assert_rel(rr.cn_alpha, rt.cn_alpha, 1e-12);
     assert_rel(rr.cp, rt.cp, 1e-12);
 }
@@ -191,10 +192,10 @@ static void flare_lifts(void **state)
     v.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.03, 0.024, 0.030};
     v.body[2] = (aero_body){AERO_BODY_TUBE, 0.10, 0.030, 0.030};
     aero_barrowman_result r = run(&v);
-    const aero_component_result *t = find(&r, AERO_COMP_TRANSITION);
-    assert_rel(t->cn_alpha, 0.72, 1e-12);
+    aero_component_result t = find(&r, AERO_COMP_TRANSITION);
+    assert_rel(t.cn_alpha, 0.72, 1e-12);
     /* nose on d = 0.030: 2 (0.024/0.030)^2 = 1.28 */
-    assert_rel(find(&r, AERO_COMP_NOSE)->cn_alpha, 1.28, 1e-12);
+    assert_rel(find(&r, AERO_COMP_NOSE).cn_alpha, 1.28, 1e-12);
 }
 
 static void margin_helper(void **state)

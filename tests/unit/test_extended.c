@@ -12,6 +12,7 @@ typedef struct {
     aero_extended_setup s;
     aero_note store[64];
     aero_notes notes;
+    aero_extended_point base;   /* at the alpha block's Mach */
 } fixture;
 
 static void setup_vehicle(fixture *f, aero_vehicle v)
@@ -20,6 +21,7 @@ static void setup_vehicle(fixture *f, aero_vehicle v)
     f->notes = (aero_notes){f->store, 64, 0, 0};
     assert_int_equal(aero_geometry_compute(&f->v, &f->g), AERO_OK);
     assert_int_equal(aero_extended_prepare(&f->v, &f->g, 0.0, 0.3, &f->s, &f->notes), AERO_OK);
+    assert_int_equal(aero_extended_at_mach(&f->s, &f->v, 0.3, &f->base, &f->notes), AERO_OK);
 }
 
 static aero_extended_point at(fixture *f, double mach)
@@ -29,13 +31,14 @@ static aero_extended_point at(fixture *f, double mach)
     return p;
 }
 
-static const aero_ext_component *part(const aero_extended_point *p, aero_ext_kind k)
+static aero_ext_component part(const aero_extended_point *p, aero_ext_kind k)
 {
     for (size_t i = 0; i < p->n; ++i)
         if (p->c[i].kind == k)
-            return &p->c[i];
+            return p->c[i];
     fail_msg("component %d missing", (int)k);
-    return NULL;
+    aero_ext_component none = {0};
+    return none;
 }
 
 static bool has_note(const fixture *f, aero_note_code code)
@@ -54,20 +57,20 @@ static void forebody_cross_checks(void **state)
     fixture f;
     setup_vehicle(&f, aspire_vehicle());
     aero_extended_point p0 = at(&f, 0.0), p1 = at(&f, 1.0), p05 = at(&f, 0.5);
-    assert_rel(part(&p0, AERO_EXT_FOREBODY)->cn_alpha, 2.0, 1e-12);
-    assert_rel(part(&p0, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
-    assert_rel(part(&p05, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
-    assert_rel(part(&p1, AERO_EXT_FOREBODY)->cp, 0.466 * 0.4, 1e-9);
+    assert_rel(part(&p0, AERO_EXT_FOREBODY).cn_alpha, 2.0, 1e-12);
+    assert_rel(part(&p0, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);
+    assert_rel(part(&p05, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);
+    assert_rel(part(&p1, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);
     /* ESDU 89008 at Mach 1.1 is 2.4 for every fineness, and the CN_alpha rise
      * through the transonic zone is kept: 2.3 at Mach 1. */
     aero_extended_point p11 = at(&f, 1.1);
-    assert_rel(part(&p11, AERO_EXT_FOREBODY)->cn_alpha, 2.4, 1e-12);
-    assert_rel(part(&p1, AERO_EXT_FOREBODY)->cn_alpha, 2.3, 1e-12);
+    assert_rel(part(&p11, AERO_EXT_FOREBODY).cn_alpha, 2.4, 1e-12);
+    assert_rel(part(&p1, AERO_EXT_FOREBODY).cn_alpha, 2.3, 1e-12);
     /* Mach 2, L_N/d = 4 lies between the columns 3 (1.59) and 5 (2.6) of the
      * CP table whose corrected headers are 1.5, 2, 3, 4, 5, 6, 7: column 4 is
      * 2.1 calibres, so CP = 0.21 m. */
     aero_extended_point p2 = at(&f, 2.0);
-    assert_rel(part(&p2, AERO_EXT_FOREBODY)->cp, 0.21, 1e-9);
+    assert_rel(part(&p2, AERO_EXT_FOREBODY).cp, 0.21, 1e-9);
 }
 
 /* The planform coefficients: 3.19 and 3.30 equal the tangent ogive's actual
@@ -97,7 +100,7 @@ static void crossflow_by_hand(void **state)
     fixture f;
     setup_vehicle(&f, aspire_vehicle());
     aero_extended_point p = at(&f, 0.5);
-    assert_rel(part(&p, AERO_EXT_CROSSFLOW)->cn_alpha, 4.0 / PI * 16.0 * f.s.c_pl * 0.068, 1e-12);
+    assert_rel(part(&p, AERO_EXT_CROSSFLOW).cn_alpha, 4.0 / PI * 16.0 * f.s.c_pl * 0.068, 1e-12);
 }
 
 /* Aspire fin: Mach 1.1117 from 3.43; the fin CN_alpha0 at Mach 0,
@@ -112,8 +115,8 @@ static void aspire_fin_cross_checks(void **state)
     assert_true(has_note(&f, AERO_NOTE_FIN_MODEL_ASPIRE));
     assert_near(f.s.fins[0].mach_star, 1.1117, 5e-4);
     aero_extended_point p = at(&f, 0.0);
-    const aero_ext_component *fin = part(&p, AERO_EXT_FIN_SET);
-    double esdu = fin->cn_alpha / f.s.fins[0].k_tb;   /* without interference */
+    aero_ext_component fin = part(&p, AERO_EXT_FIN_SET);
+    double esdu = fin.cn_alpha / f.s.fins[0].k_tb;   /* without interference */
     /* 2.50 x 2 x 0.01932 / (pi 0.1^2 / 4) = 12.3013 */
     assert_rel(esdu, 2.50 * 2.0 * 0.01932 / (PI * 0.0025), 1e-3);
     aero_geometry g = f.g;
@@ -121,7 +124,7 @@ static void aspire_fin_cross_checks(void **state)
     assert_int_equal(aero_barrowman(&f.v, &g, &b), AERO_OK);
     double barrowman = b.components[1].cn_alpha / b.components[1].interference;
     assert_true(fabs(esdu / barrowman - 1.0) < 0.015);
-    assert_near((fin->cp - 1.392) / 0.208, 0.47, 1e-9);
+    assert_near((fin.cp - 1.392) / 0.208, 0.47, 1e-9);
     assert_near((b.components[1].cp - 1.392) / 0.208, 0.46, 0.005);
 }
 
@@ -140,8 +143,8 @@ static void interference(void **state)
         aero_extended_point p = at(&f, m);
         assert_rel(f.s.fins[0].k_tb + p.k_bt[0], (1.0 + x) * (1.0 + x), 1e-12);
         /* the carry-over is K_B(T) times the fins' own lift (3.38) */
-        assert_rel(part(&p, AERO_EXT_CARRY_OVER)->cn_alpha,
-                   p.k_bt[0] / f.s.fins[0].k_tb * part(&p, AERO_EXT_FIN_SET)->cn_alpha, 1e-12);
+        assert_rel(part(&p, AERO_EXT_CARRY_OVER).cn_alpha,
+                   p.k_bt[0] / f.s.fins[0].k_tb * part(&p, AERO_EXT_FIN_SET).cn_alpha, 1e-12);
     }
 }
 
@@ -193,8 +196,8 @@ static void odd_in_alpha(void **state)
     setup_vehicle(&f, hpr_boattail());
     for (double deg = 1.0; deg <= 30.0; deg += 3.7) {
         aero_extended_alpha_point up, down;
-        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, deg * PI / 180.0, &up, &f.notes), AERO_OK);
-        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, -deg * PI / 180.0, &down, &f.notes), AERO_OK);
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, deg * PI / 180.0, &up, &f.notes), AERO_OK);
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, -deg * PI / 180.0, &down, &f.notes), AERO_OK);
         assert_rel(down.cn, -up.cn, 1e-12);
         assert_rel(down.cp, up.cp, 1e-12);
         for (size_t i = 0; i < up.n; ++i)
@@ -214,10 +217,10 @@ static void cp_moves_forward_with_angle(void **state)
     fixture f;
     setup_vehicle(&f, aspire_vehicle());
     aero_extended_alpha_point a0, a;
-    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 0.0, &a0, &f.notes), AERO_OK);
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, 0.0, &a0, &f.notes), AERO_OK);
     double last = 1e9;
     for (int deg = 10; deg <= 20; deg += 2) {
-        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, deg * PI / 180.0, &a, &f.notes), AERO_OK);
+        assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, deg * PI / 180.0, &a, &f.notes), AERO_OK);
         assert_true(a.cp < last);
         last = a.cp;
     }
@@ -234,8 +237,8 @@ static void alpha_zero_is_the_limit(void **state)
     fixture f;
     setup_vehicle(&f, hpr_boattail());
     aero_extended_alpha_point a0, a1;
-    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 0.0, &a0, &f.notes), AERO_OK);
-    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, 2e-9, &a1, &f.notes), AERO_OK);
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, 0.0, &a0, &f.notes), AERO_OK);
+    assert_int_equal(aero_extended_at_alpha(&f.s, &f.v, &f.base, 2e-9, &a1, &f.notes), AERO_OK);
     assert_near(a0.cn, 0.0, 0.0);
     assert_near(a0.cp, a1.cp, 1e-6);
 }
@@ -321,7 +324,7 @@ static void general_model_is_barrowman_at_mach_0(void **state)
     aero_extended_point p = at(&f, 0.0);
     aero_barrowman_result b;
     assert_int_equal(aero_barrowman(&f.v, &f.g, &b), AERO_OK);
-    double fins = part(&p, AERO_EXT_FIN_SET)->cn_alpha / f.s.fins[0].k_tb;
+    double fins = part(&p, AERO_EXT_FIN_SET).cn_alpha / f.s.fins[0].k_tb;
     assert_rel(fins, b.components[1].cn_alpha / b.components[1].interference, 1e-12);
 }
 
@@ -334,9 +337,9 @@ static void boattail_by_hand(void **state)
     fixture f;
     setup_vehicle(&f, hpr_boattail());
     aero_extended_point p05 = at(&f, 0.5), p2 = at(&f, 2.0);
-    assert_rel(part(&p05, AERO_EXT_BOATTAIL)->cn_alpha, -0.72, 1e-12);
-    assert_rel(part(&p2, AERO_EXT_BOATTAIL)->cn_alpha, 0.36 * (-0.6 - 1.4 * exp(-2.8)), 1e-12);
-    assert_rel(part(&p2, AERO_EXT_BOATTAIL)->cp, 1.9481481, 1e-7);
+    assert_rel(part(&p05, AERO_EXT_BOATTAIL).cn_alpha, -0.72, 1e-12);
+    assert_rel(part(&p2, AERO_EXT_BOATTAIL).cn_alpha, 0.36 * (-0.6 - 1.4 * exp(-2.8)), 1e-12);
+    assert_rel(part(&p2, AERO_EXT_BOATTAIL).cp, 1.9481481, 1e-7);
 }
 
 /* Applicability: out-of-range inputs give notes naming sheet and value. */

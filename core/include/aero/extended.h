@@ -121,10 +121,11 @@ aero_status aero_extended_at_mach(const aero_extended_setup *s, const aero_vehic
                                   double mach, aero_extended_point *out, aero_notes *notes);
 
 /* Normal force and CP at angle of attack alpha (radians, |alpha| <= pi/2)
- * at s->alpha_mach. */
+ * at s->alpha_mach; base is aero_extended_at_mach()'s result at that Mach
+ * (computed once for the whole angle sweep). AERO_E_ARG if it is not. */
 aero_status aero_extended_at_alpha(const aero_extended_setup *s, const aero_vehicle *v,
-                                   double alpha, aero_extended_alpha_point *out,
-                                   aero_notes *notes);
+                                   const aero_extended_point *base, double alpha,
+                                   aero_extended_alpha_point *out, aero_notes *notes);
 
 /* Tangent-ogive planform coefficients of ESDU 77028: C_Pf (equ. 3.19 with
  * F of 3.20) and C_cf (3.30), for nose fineness L_N/d. */
