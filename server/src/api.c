@@ -33,16 +33,16 @@ static int internal_error(aerod_outbuf *out, const char *message)
 
 #define MAX_NOTES 64
 
-/* The results of every method for one request; heap-allocated, since the
- * sweeps make it large. */
+/* The results of every method for one request; heap-allocated, the sweeps
+ * sized to the request. */
 typedef struct {
     aero_geometry g;
     aero_barrowman_result b;
     aero_extended_setup s;
     aero_note note_store[MAX_NOTES];
     aero_notes notes;
-    aero_extended_point mach[AEROD_MAX_POINTS];
-    aero_extended_alpha_point alpha[AEROD_MAX_POINTS];
+    aero_extended_point *mach;
+    aero_extended_alpha_point *alpha;
 } analysis;
 
 static int degenerate(aerod_outbuf *out)
@@ -86,8 +86,18 @@ static int run_methods(aerod_route route, const aerod_request *req, analysis *a,
 static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *out)
 {
     analysis *a = malloc(sizeof *a);
-    if (!a)
+    if (a) {
+        a->mach = malloc((req->n_mach ? req->n_mach : 1) * sizeof a->mach[0]);
+        a->alpha = malloc((req->n_alpha ? req->n_alpha : 1) * sizeof a->alpha[0]);
+    }
+    if (!a || !a->mach || !a->alpha) {
+        if (a) {
+            free(a->mach);
+            free(a->alpha);
+        }
+        free(a);
         return internal_error(out, "out of memory");
+    }
     int status = run_methods(route, req, a, out);
     if (status == 0) {
         jw w;
@@ -110,6 +120,8 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
                                               : "a result was not finite");
         }
     }
+    free(a->mach);
+    free(a->alpha);
     free(a);
     return status;
 }

@@ -12,6 +12,9 @@ typedef enum {
     AEROD_ROUTE_VALIDATE   /* POST /v1/validate */
 } aerod_route;
 
+/* The hard cap of any sweep; the limits below may not exceed it. */
+#define AEROD_API_MAX_POINTS 1001
+
 typedef struct {
     size_t max_mach_points;   /* longest Mach sweep accepted */
     size_t max_alpha_points;  /* longest angle-of-attack sweep accepted */

@@ -247,6 +247,8 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
 static size_t read_sweep(walk *w, const cJSON *item, const char *key, double lo, double hi,
                          size_t limit, double *out)
 {
+    if (limit > AEROD_MAX_POINTS)   /* out holds AEROD_MAX_POINTS */
+        limit = AEROD_MAX_POINTS;
     size_t saved = walk_push_key(w, key);
     size_t n = 0;
     if (cJSON_IsArray(item)) {

@@ -6,9 +6,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include "aero/vehicle.h"
+#include "api.h"
 #include "units.h"
 
-#define AEROD_MAX_POINTS 1001   /* hard cap of a Mach or angle sweep */
+#define AEROD_MAX_POINTS AEROD_API_MAX_POINTS   /* hard cap of a Mach or angle sweep */
 #define AEROD_MAX_NAME 128      /* bytes of vehicle.name */
 
 typedef enum { AEROD_POWER_OFF, AEROD_POWER_ON } aerod_power;
