@@ -5,7 +5,7 @@
 #   scripts/deps.sh runtime  only what the daemon needs at run time
 set -euo pipefail
 
-runtime=(libmicrohttpd12 libcjson1 ca-certificates)
+runtime=(libmicrohttpd12 libcjson1 ca-certificates curl)   # curl: the image's HEALTHCHECK
 build=(build-essential cmake pkg-config git libmicrohttpd-dev libcjson-dev libcmocka-dev
        python3 python3-jsonschema curl nodejs npm)
 

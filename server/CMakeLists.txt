@@ -11,19 +11,10 @@ if(NOT AEROD_BUILD_ID)
 endif()
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
 
-add_library(aerod_api STATIC
-  src/outbuf.c
-  src/jw.c
-  src/units.c
-  src/errors.c
-  src/json_lex.c
-  src/json_walk.c
-  src/json_in.c
-  src/vehicle_errors.c
-  src/json_out.c
-  src/json_ext.c
-  src/notes_text.c
-  src/api.c)
+# Everything in src/ but main.c and the HTTP layer (serve.c, http_*.c).
+file(GLOB AEROD_API_SOURCES CONFIGURE_DEPENDS src/*.c)
+list(FILTER AEROD_API_SOURCES EXCLUDE REGEX "/(main|serve|http_[a-z_]+)\\.c$")
+add_library(aerod_api STATIC ${AEROD_API_SOURCES})
 target_include_directories(aerod_api PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aerod_api PUBLIC aero_core_static PkgConfig::CJSON PRIVATE aerod_warnings)
 

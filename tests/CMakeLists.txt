@@ -22,3 +22,9 @@ add_test(NAME daemon
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/daemon/run_daemon_tests.py
           $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
 set_tests_properties(daemon PROPERTIES TIMEOUT 90)
+
+# Every curl example of the README, run against a real daemon.
+add_test(NAME readme_examples
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/test_readme_examples.py
+          $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_examples PROPERTIES TIMEOUT 60)
