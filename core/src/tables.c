@@ -308,3 +308,20 @@ static const double cf[] = {
     /* 5   */ 4.31, 2.90, 2.11, 1.63, 1.28, 1.04, 0.85, 0.72, 0.61,
 };
 TABLE2(AERO_T_CF, "ESDU 89008 fig. 4 (mean turbulent C_F x 1000)", visc_mach, visc_lre, cf);
+
+/* Section 6, "Overall estimate": the generic drag curve, an amalgam of
+ * Aerolab, CFD and sounding rockets (Arcas Robin); CD on the reference area
+ * vs Mach, power off and power on (the last power-on value printed "0.36"). */
+static const double generic_mach[] = {0.00, 0.20, 0.40, 0.60, 0.70, 0.75, 0.80, 0.85, 0.90,
+                                      0.95, 1.00, 1.07, 1.10, 1.15, 1.20, 1.30, 1.50, 1.75,
+                                      2.20, 2.50, 3.00, 3.50, 4.00, 4.50, 5.00, 8.00};
+static const double generic_off[] = {0.548, 0.518, 0.503, 0.496, 0.498, 0.500, 0.508, 0.517, 0.536,
+                                     0.570, 0.632, 0.727, 0.743, 0.733, 0.718, 0.693, 0.661, 0.624,
+                                     0.563, 0.528, 0.475, 0.432, 0.405, 0.385, 0.375, 0.35};
+static const double generic_on[] = {0.476, 0.458, 0.444, 0.435, 0.434, 0.434, 0.434, 0.442, 0.460,
+                                    0.488, 0.516, 0.551, 0.556, 0.556, 0.550, 0.535, 0.510, 0.488,
+                                    0.452, 0.433, 0.407, 0.388, 0.374, 0.365, 0.36,  0.35};
+TABLE1(AERO_T_DRAG_GENERIC_OFF, "paper section 6 generic drag curve (power off)", generic_mach,
+       generic_off);
+TABLE1(AERO_T_DRAG_GENERIC_ON, "paper section 6 generic drag curve (power on)", generic_mach,
+       generic_on);

@@ -53,6 +53,11 @@ extern const aero_table2 AERO_T_DELTA_STAR;
  * (y): ESDU 89008 fig. 4. */
 extern const aero_table2 AERO_T_CF;
 
+/* The generic drag curves of section 6 ("Overall estimate"): CD vs Mach,
+ * power off and power on. */
+extern const aero_table1 AERO_T_DRAG_GENERIC_OFF;
+extern const aero_table1 AERO_T_DRAG_GENERIC_ON;
+
 /* The Aspire fin's planform (DESIGN.md reading notes): aspect ratio, taper. */
 #define AERO_ASPIRE_ASPECT_RATIO 2.029
 #define AERO_ASPIRE_TAPER_RATIO 0.327

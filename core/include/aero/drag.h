@@ -1,0 +1,84 @@
+/* Drag (paper section 6): the paper's generic curves and a component
+ * build-up (skin friction, form, base, wave, excrescence) at any Mach number,
+ * power off and power on. Coefficients on the reference area. */
+#ifndef AERO_DRAG_H
+#define AERO_DRAG_H
+
+#include <stdbool.h>
+#include "aero/atmosphere.h"
+#include "aero/geometry.h"
+#include "aero/notes.h"
+#include "aero/vehicle.h"
+
+typedef enum { AERO_POWER_OFF, AERO_POWER_ON } aero_power;
+
+/* What drag needs beyond the geometry. */
+typedef struct {
+    double roughness;             /* equivalent sand-grain height, m; 0 = smooth */
+    aero_power power;
+    bool has_nozzle;
+    double nozzle_exit_diameter;  /* power-on: the jet fills this part of the base */
+    bool has_launch_lug;
+    double lug_length, lug_outer_diameter, lug_inner_diameter;
+    int rail_buttons;             /* count; 0 = none */
+    double button_diameter, button_height;
+    double transition_reynolds;   /* laminar up to this Re_x (0: the default 1e6) */
+} aero_drag_input;
+
+/* Vehicle-dependent quantities, filled once by aero_drag_prepare(). */
+typedef struct {
+    aero_drag_input in;
+    double length, area;          /* vehicle length, reference area */
+    double nose_wetted, body_wetted;   /* body_wetted includes the nose */
+    double fineness;              /* L / d */
+    double base_area;             /* aft end, after any separation penalty */
+    double nozzle_area;
+    double nose_half_angle;       /* equivalent cone atan(R / L_N) */
+    size_t n_fin_sets;
+    struct aero_drag_fin {
+        double wetted;            /* both faces of every fin */
+        double mac;               /* Reynolds length */
+        double t_c;               /* thickness / mean aerodynamic chord */
+        double le_area;           /* frontal area of the leading edges (span x thickness x n) */
+        double te_area;           /* blunt trailing edges (square and rounded sections) */
+        double cos2_le;           /* cos^2 of the leading-edge sweep */
+        double planform;          /* n x A */
+        aero_fin_section section;
+    } fins[AERO_MAX_FIN_SETS];
+} aero_drag_setup;
+
+typedef struct {
+    double mach;
+    double reynolds;              /* body length */
+    double x_transition;          /* nose tip to transition, m; NAN when turbulent from the nose */
+    double skin_friction, form, base, wave, excrescence;
+    double total;                 /* the build-up for the requested power state */
+    double generic_off, generic_on;
+    double excrescence_fraction;  /* the allowance applied (0.10 / 0.20 / 0.15) */
+} aero_drag_point;
+
+/* Flat-plate mean skin-friction coefficients at length Reynolds number re:
+ * Blasius laminar, Schlichting turbulent, the two joined at re_tr, and the
+ * roughness-limited value for relative roughness eps / L. */
+double aero_cf_laminar(double re);
+double aero_cf_turbulent(double re);
+double aero_cf_transitional(double re, double re_tr);
+double aero_cf_rough(double relative_roughness);
+/* The build-up's Cf: the larger of the smooth (transitional or turbulent) and
+ * the roughness-limited value, corrected for compressibility at mach. */
+double aero_cf(double re, double re_tr, double relative_roughness, double mach);
+
+/* Prepares a validated vehicle with its geometry. Notes: separation over a
+ * steep boat-tail, missing fin thicknesses, the nose wave-drag model. */
+aero_status aero_drag_prepare(const aero_vehicle *v, const aero_geometry *g,
+                              const aero_drag_input *in, aero_drag_setup *s, aero_notes *notes);
+
+/* The build-up and the generic curves at one Mach number (0..10) in air. */
+aero_status aero_drag_at_mach(const aero_drag_setup *s, const aero_air *air, double mach,
+                              aero_drag_point *out);
+
+/* The calibration factor that makes the build-up give cd_measured at mach. */
+aero_status aero_drag_calibration(const aero_drag_setup *s, const aero_air *air, double mach,
+                                  double cd_measured, double *factor);
+
+#endif
