@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "aero/aero.h"
+#include "vehicles.h"
 
 static double now(void)
 {
@@ -14,27 +15,12 @@ static double now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static aero_vehicle example(void)
-{
-    aero_vehicle v = {0};
-    v.nose = (aero_nose){AERO_NOSE_TANGENT_OGIVE, false, 0.0, 0.50, 0.10};
-    v.n_body = 2;
-    v.body[0] = (aero_body){AERO_BODY_TUBE, 1.40, 0.10, 0.10};
-    v.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.10, 0.10, 0.08};
-    v.n_fin_sets = 1;
-    v.fin_sets[0] = (aero_fin_set){4, 0.25, 0.10, 0.12, AERO_SWEEP_LENGTH, 0.12, true, 0.004,
-                                   AERO_FIN_AIRFOIL, 1.62};
-    v.mass.has_cg = true;
-    v.mass.cg = 1.15;
-    return v;
-}
-
 int main(int argc, char **argv)
 {
     long iterations = argc > 1 ? atol(argv[1]) : 2000000;
     if (iterations < 1)
         iterations = 1;
-    aero_vehicle v = example();
+    aero_vehicle v = hpr_boattail();
     aero_geometry g;
     aero_barrowman_result r;
     double sink = 0.0;

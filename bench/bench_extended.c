@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "aero/aero.h"
+#include "vehicles.h"
 #include "aero/extended.h"
 
 static double now(void)
@@ -16,21 +17,6 @@ static double now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static aero_vehicle example(void)
-{
-    aero_vehicle v = {0};
-    v.nose = (aero_nose){AERO_NOSE_VON_KARMAN, false, 0.0, 0.50, 0.10};
-    v.n_body = 2;
-    v.body[0] = (aero_body){AERO_BODY_TUBE, 1.40, 0.10, 0.10};
-    v.body[1] = (aero_body){AERO_BODY_TRANSITION, 0.10, 0.10, 0.08};
-    v.n_fin_sets = 1;
-    v.fin_sets[0] = (aero_fin_set){4, 0.25, 0.10, 0.12, AERO_SWEEP_ANGLE, 0.785398163397, true,
-                                   0.004, AERO_FIN_AIRFOIL, 1.62};
-    v.mass.has_cg = true;
-    v.mass.cg = 1.15;
-    return v;
-}
-
 enum { N_MACH = 51, N_ALPHA = 13 };
 
 int main(int argc, char **argv)
@@ -38,7 +24,7 @@ int main(int argc, char **argv)
     long iterations = argc > 1 ? atol(argv[1]) : 2000;
     if (iterations < 1)
         iterations = 1;
-    aero_vehicle v = example();
+    aero_vehicle v = hpr_boattail();
     static aero_extended_point pts[N_MACH];
     static aero_extended_alpha_point apts[N_ALPHA];
     aero_note store[64];

@@ -2,27 +2,13 @@
 
 #include <math.h>
 
+/* A clamp is reported at the lookup's place (with its Mach number, if any). */
 static void clamp_note(const char *source, const char *param, const aero_clamp *cl,
                        const aero_lookup_ctx *c)
 {
-    if (!cl->clamped)
-        return;
-    aero_note n = {0};
-    n.code = AERO_NOTE_TABLE_CLAMPED;
-    n.severity = AERO_WARNING;
-    n.part = c->part;
-    n.index = c->index;
-    n.field = c->field;
-    n.source = source;
-    n.parameter = param;
-    n.value = cl->input;
-    n.lo = cl->lo;
-    n.hi = cl->hi;
-    n.has_mach = true;
-    n.mach = c->mach;
-    n.has_alpha = c->has_alpha;
-    n.alpha_deg = c->alpha_deg;
-    aero_notes_add(c->notes, &n);
+    if (cl->clamped)
+        aero_note_at(AERO_NOTE_TABLE_CLAMPED, AERO_WARNING, source, param, cl->input, cl->lo,
+                     cl->hi, c);
 }
 
 double aero_lookup1(const aero_table1 *t, double x, const char *param, const aero_lookup_ctx *c)

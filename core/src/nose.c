@@ -115,18 +115,22 @@ static double r2_of_x(double x, const void *ctx)
 }
 static double rx_of_x(double x, const void *ctx) { return aero_nose_radius(ctx, x) * x; }
 
-/* Haack integrands in th, x = L (1 - cos th) / 2, dx = L/2 sin th dth. */
-static double haack_r_dth(double th, const void *ctx)
+/* Haack integrands in u, th = u^2, x = L (1 - cos th) / 2: dx = L/2 sin th
+ * 2u du. The profile grows like th^1.5 from the tip; in u it is smooth (u^3),
+ * so 4 panels of 16-point Gauss-Legendre reach 1e-10 (the tests hold it to
+ * the adaptive integration in x at 1e-6). */
+static double haack_r_du(double u, const void *ctx)
 {
     const aero_nose *n = ctx;
+    double th = u * u;
     double r = haack_radius_theta(0.5 * n->diameter, th, aero_nose_effective_parameter(n));
-    return r * 0.5 * n->length * sin(th);
+    return r * n->length * sin(th) * u;
 }
-static double haack_rx_dth(double th, const void *ctx)
+static double haack_rx_du(double u, const void *ctx)
 {
     const aero_nose *n = ctx;
-    double x = 0.5 * n->length * (1.0 - cos(th));
-    return haack_r_dth(th, ctx) * x;
+    double x = 0.5 * n->length * (1.0 - cos(u * u));
+    return haack_r_du(u, ctx) * x;
 }
 
 static aero_status solid_from_moments(double volume, double int_r, double int_rx,
@@ -210,9 +214,9 @@ aero_status aero_nose_solid(const aero_nose *nose, aero_solid *out)
         /* Volume in closed form: with x = L (1 - cos th)/2 the integral of
          * th - sin 2th / 2 + C sin^3 th against sin th over [0, pi] is
          * pi + 3 pi C / 8, so V = pi R^2 L (1 + 3C/8) / 2. The planform has no
-         * closed form: integrate in th, where the profile is smooth. */
-        double ir = aero_integrate(haack_r_dth, nose, 0.0, PI, 1e-9 * R * L);
-        double irx = aero_integrate(haack_rx_dth, nose, 0.0, PI, 1e-9 * R * L * L);
+         * closed form: integrate in u = sqrt(th), where the profile is smooth. */
+        double ir = aero_integrate_gauss(haack_r_du, nose, 0.0, sqrt(PI), 4);
+        double irx = aero_integrate_gauss(haack_rx_du, nose, 0.0, sqrt(PI), 4);
         return solid_from_moments(0.5 * PI * R * R * L * (1.0 + 3.0 * p / 8.0), ir, irx, out);
     }
     default:

@@ -47,3 +47,26 @@ double aero_integrate(aero_integrand f, const void *ctx, double a, double b, dou
     }
     return sum;
 }
+
+/* 16-point Gauss-Legendre nodes (positive half) and weights on [-1, 1]. */
+static const double GL16[8][2] = {
+    {0.095012509837637441, 0.18945061045506847},
+    {0.28160355077925892, 0.18260341504492361},
+    {0.45801677765722737, 0.16915651939500256},
+    {0.61787624440264377, 0.14959598881657682},
+    {0.755404408355003, 0.12462897125553395},
+    {0.86563120238783176, 0.095158511682492897},
+    {0.9445750230732326, 0.062253523938647776},
+    {0.98940093499164994, 0.027152459411754058},
+};
+
+double aero_integrate_gauss(aero_integrand f, const void *ctx, double a, double b, int panels)
+{
+    double h = (b - a) / panels, sum = 0.0;
+    for (int p = 0; p < panels; ++p) {
+        double mid = a + h * (p + 0.5), half = 0.5 * h;
+        for (int i = 0; i < 8; ++i)
+            sum += GL16[i][1] * half * (f(mid - half * GL16[i][0], ctx) + f(mid + half * GL16[i][0], ctx));
+    }
+    return sum;
+}

@@ -8,4 +8,8 @@ typedef double (*aero_integrand)(double x, const void *ctx);
  * of evaluations are capped, so the cost is bounded whatever the integrand. */
 double aero_integrate(aero_integrand f, const void *ctx, double a, double b, double tol);
 
+/* Composite 16-point Gauss-Legendre over panels equal panels: for smooth
+ * integrands, far more accurate per evaluation than the adaptive rule. */
+double aero_integrate_gauss(aero_integrand f, const void *ctx, double a, double b, int panels);
+
 #endif

@@ -5,17 +5,6 @@
 
 #include "aero/interp.h"
 
-#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
-#define assert_exact(got, want) assert_exact_at((got), (want), __FILE__, __LINE__)
-
-/* got == want, infinities included. */
-static void assert_exact_at(double got, double want, const char *file, int line)
-{
-    if (!(got == want)) {
-        print_error("%s:%d: got %.17g, want %.17g exactly\n", file, line, got, want);
-        fail();
-    }
-}
 
 /* y = 2, 4, -2 at x = 0, 1, 3: slopes +2 then -3. */
 static const double line_x[] = {0, 1, 3};

@@ -9,16 +9,6 @@
 
 #include "tables.h"
 
-#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
-#define assert_exact(got, want) assert_exact_at((got), (want), __FILE__, __LINE__)
-
-static void assert_exact_at(double got, double want, const char *file, int line)
-{
-    if (!(got == want)) {
-        print_error("%s:%d: got %.17g, want %.17g exactly\n", file, line, got, want);
-        fail();
-    }
-}
 
 static double at1(const aero_table1 *t, double x)
 {

@@ -14,6 +14,18 @@
 #define assert_rel(got, want, rel) assert_rel_at((got), (want), (rel), __FILE__, __LINE__)
 #define assert_near(got, want, abs_tol) assert_near_at((got), (want), (abs_tol), __FILE__, __LINE__)
 
+#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
+#define assert_exact(got, want) assert_exact_at((got), (want), __FILE__, __LINE__)
+
+/* got == want, infinities included. */
+static inline void assert_exact_at(double got, double want, const char *file, int line)
+{
+    if (!(got == want)) {
+        print_error("%s:%d: got %.17g, want %.17g exactly\n", file, line, got, want);
+        fail();
+    }
+}
+
 static inline void assert_rel_at(double got, double want, double rel, const char *file, int line)
 {
     if (!(fabs(got - want) <= rel * fabs(want))) {
