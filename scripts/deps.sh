@@ -7,7 +7,7 @@ set -euo pipefail
 
 runtime=(libmicrohttpd12 libcjson1 ca-certificates curl)   # curl: the image's HEALTHCHECK
 build=(build-essential cmake pkg-config git libmicrohttpd-dev libcjson-dev libcmocka-dev
-       python3 python3-jsonschema curl nodejs npm)
+       python3 python3-jsonschema python3-yaml curl nodejs npm)
 
 if [ "${1:-}" = runtime ]; then pkgs=("${runtime[@]}"); else pkgs=("${runtime[@]}" "${build[@]}"); fi
 

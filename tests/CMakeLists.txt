@@ -28,3 +28,8 @@ add_test(NAME readme_examples
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/test_readme_examples.py
           $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_examples PROPERTIES TIMEOUT 60)
+
+# The contract: schemas valid, examples and replies valid against them, OpenAPI linted.
+add_test(NAME contract
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/contract/check_contract.sh $<TARGET_FILE:aerod>)
+set_tests_properties(contract PROPERTIES TIMEOUT 300)

@@ -31,7 +31,7 @@ static int internal_error(aerod_outbuf *out, const char *message)
     return 500;
 }
 
-#define MAX_NOTES 64
+#define MAX_NOTES 128   /* notes merge by code and place: far more than any vehicle raises */
 
 /* The results of every method for one request; heap-allocated, the sweeps
  * sized to the request. */

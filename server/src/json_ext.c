@@ -8,14 +8,26 @@
 /* A column: one number per point, picked by an accessor. */
 typedef double (*column_fn)(const aero_extended_point *p, size_t i, const aerod_request *r);
 
-static void column(jw *w, const char *key, const aero_extended_point *pts, size_t n, size_t comp,
-                   column_fn f, const aerod_request *r)
+/* Tolerance columns may hold null (no band given); every other value must be
+ * finite, or the reply fails. */
+static void column_at(jw *w, const char *key, const aero_extended_point *pts, size_t n,
+                      size_t comp, column_fn f, const aerod_request *r, bool nullable)
 {
     jw_key(w, key);
     jw_array(w);
-    for (size_t k = 0; k < n; ++k)
-        jw_number_or_null(w, f(&pts[k], comp, r));
+    for (size_t k = 0; k < n; ++k) {
+        if (nullable)
+            jw_number_or_null(w, f(&pts[k], comp, r));
+        else
+            jw_number(w, f(&pts[k], comp, r));
+    }
     jw_array_end(w);
+}
+
+static void column(jw *w, const char *key, const aero_extended_point *pts, size_t n, size_t comp,
+                   column_fn f, const aerod_request *r)
+{
+    column_at(w, key, pts, n, comp, f, r, false);
 }
 
 static double u(const aerod_request *r, double m) { return m / r->unit->metres; }
@@ -31,6 +43,7 @@ static double col_cp_inv(const aero_extended_point *p, size_t i, const aerod_req
 static double col_sm(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin.calibers; }
 static double col_sm_pct(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin.percent_length; }
 static double col_sm_bo(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin_burnout.calibers; }
+static double col_sm_bo_pct(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin_burnout.percent_length; }
 static double col_sm_inv(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)i; (void)r; return p->margin_inviscid.calibers; }
 static double col_c_cn(const aero_extended_point *p, size_t i, const aerod_request *r) { (void)r; return p->c[i].cn_alpha; }
 static double col_c_cp(const aero_extended_point *p, size_t i, const aerod_request *r) { return u(r, p->c[i].cp); }
@@ -106,6 +119,13 @@ static void write_alpha(jw *w, const aerod_request *r, const aero_extended_setup
             jw_number(w, a[k].margin.calibers);
         jw_array_end(w);
     }
+    if (r->vehicle.mass.has_cg_burnout) {
+        jw_key(w, "static_margin_burnout_calibers");
+        jw_array(w);
+        for (size_t k = 0; k < n; ++k)
+            jw_number(w, a[k].margin_burnout.calibers);
+        jw_array_end(w);
+    }
     jw_key(w, "components");
     jw_array(w);
     for (size_t i = 0; n > 0 && i < a[0].n; ++i) {
@@ -145,8 +165,10 @@ void aerod_write_extended(jw *w, const aerod_request *r, const aero_extended_set
         column(w, "static_margin_calibers", p, n, 0, col_sm, r);
         column(w, "static_margin_percent", p, n, 0, col_sm_pct, r);
     }
-    if (r->vehicle.mass.has_cg_burnout)
+    if (r->vehicle.mass.has_cg_burnout) {
         column(w, "static_margin_burnout_calibers", p, n, 0, col_sm_bo, r);
+        column(w, "static_margin_burnout_percent", p, n, 0, col_sm_bo_pct, r);
+    }
     jw_key(w, "inviscid");
     jw_object(w);
     column(w, "cn_alpha", p, n, 0, col_cn_inv, r);
@@ -163,8 +185,8 @@ void aerod_write_extended(jw *w, const aerod_request *r, const aero_extended_set
         jw_kstring(w, "name", name);
         column(w, "cn_alpha", p, n, i, col_c_cn, r);
         column(w, "cp", p, n, i, col_c_cp, r);
-        column(w, "cn_alpha_tolerance", p, n, i, col_c_cn_tol, r);
-        column(w, "cp_tolerance", p, n, i, col_c_cp_tol, r);
+        column_at(w, "cn_alpha_tolerance", p, n, i, col_c_cn_tol, r, true);
+        column_at(w, "cp_tolerance", p, n, i, col_c_cp_tol, r, true);
         jw_object_end(w);
     }
     jw_array_end(w);

@@ -338,13 +338,129 @@ static void default_conditions(aerod_request *r)
 
 static void read_launch(walk *w, const cJSON *obj, aerod_request *r)
 {
-    static const char *const K[] = {"wind_speed", "rail_exit_speed"};
+    static const char *const K[] = {"wind_speed", "rail_exit_speed", "gust_speed"};
     const cJSON *f[N(K)];
     if (!walk_object(w, obj, K, N(K), f))
         return;
     r->has_wind_speed = walk_number(w, f[0], "wind_speed", false, 0.0, 100.0, &r->wind_speed);
     r->has_rail_exit_speed = walk_number(w, f[1], "rail_exit_speed", false, 0.0, 3000.0,
                                          &r->rail_exit_speed);
+    /* U of equ. 3.2 when a gust is stronger than the mean wind. */
+    r->has_gust_speed = walk_number(w, f[2], "gust_speed", false, 0.0, 100.0, &r->gust_speed);
+    aero_flight *fl = &r->flight;
+    fl->has_wind_speed = r->has_wind_speed;
+    fl->wind_speed = r->wind_speed;
+    fl->has_rail_exit_speed = r->has_rail_exit_speed;
+    fl->rail_exit_speed = r->rail_exit_speed;
+    fl->has_gust_speed = r->has_gust_speed;
+    fl->gust_speed = r->gust_speed;
+}
+
+/* A number that must be > 0 and at most hi. */
+static bool positive(walk *w, const cJSON *item, const char *key, double hi, double *out)
+{
+    double v;
+    if (!walk_number(w, item, key, false, 0.0, hi, &v))
+        return false;
+    if (!(v > 0.0)) {
+        size_t saved = walk_push_key(w, key);
+        walk_error(w, "out_of_range", "must be greater than zero");
+        walk_pop(w, saved);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+static void read_cg_positions(walk *w, const cJSON *arr, aerod_request *r)
+{
+    size_t saved = walk_push_key(w, "cg_positions");
+    if (!cJSON_IsArray(arr)) {
+        walk_error(w, "wrong_type", "must be an array of CG positions (got %s)",
+                   walk_type_name(arr));
+    } else {
+        int size = cJSON_GetArraySize(arr);
+        if (size < 1 || size > AERO_MAX_CG_POSITIONS) {
+            walk_error(w, "out_of_range", "must hold 1 to %d positions (got %d)",
+                       AERO_MAX_CG_POSITIONS, size);
+        } else {
+            size_t n = 0;
+            for (const cJSON *it = arr->child; it; it = it->next, ++n) {
+                char idx[24];
+                snprintf(idx, sizeof idx, "%zu", n);
+                length(w, it, idx, true, r->unit, &r->flight.cg_positions[n]);
+            }
+            r->flight.n_cg_positions = n;
+        }
+    }
+    walk_pop(w, saved);
+}
+
+/* The flight the stability verdict is for, and its thresholds (issue 6). */
+static void read_flight(walk *w, const cJSON *obj, aerod_request *r)
+{
+    static const char *const K[] = {
+        "profile", "stage", "peak_mach", "peak_altitude", "cg_positions",
+        "min_margin_calibers", "recommended_margin_calibers", "weathercock_calibers",
+        "slender_calibers", "gust_limit_deg", "damping_speed"};
+    static const char *const PROFILES[] = {"calm", "windy", "jetstream", "transonic"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    aero_flight *fl = &r->flight;
+    aero_stability_limits *l = &r->limits;
+    size_t p;
+    if (walk_enum(w, f[0], "profile", false, PROFILES, N(PROFILES), &p)) {
+        fl->has_profile = true;
+        fl->profile = (aero_profile)p;
+    }
+    long stage;
+    if (walk_int(w, f[1], "stage", false, 1, 2, &stage))
+        fl->stage = (int)stage;
+    fl->has_peak_mach = walk_number(w, f[2], "peak_mach", false, 0.0, 10.0, &fl->peak_mach);
+    /* Metres, like conditions.altitude; only compared with the jetstream's. */
+    fl->has_peak_altitude = walk_number(w, f[3], "peak_altitude", false, -500.0, 1e6,
+                                        &fl->peak_altitude);
+    if (f[4])
+        read_cg_positions(w, f[4], r);
+    walk_number(w, f[5], "min_margin_calibers", false, 0.0, 100.0, &l->min_margin);
+    l->has_recommended_margin = walk_number(w, f[6], "recommended_margin_calibers", false,
+                                            0.0, 100.0, &l->recommended_margin);
+    walk_number(w, f[7], "weathercock_calibers", false, 0.0, 100.0, &l->weathercock);
+    positive(w, f[8], "slender_calibers", 1000.0, &l->slender_calibers);
+    double gust_limit;
+    if (walk_number(w, f[9], "gust_limit_deg", false, 0.0, 89.0, &gust_limit)) {
+        if (gust_limit > 0.0) {
+            l->gust_limit_deg = gust_limit;
+        } else {
+            size_t saved = walk_push_key(w, "gust_limit_deg");
+            walk_error(w, "out_of_range", "must be greater than zero");
+            walk_pop(w, saved);
+        }
+    }
+    fl->has_damping_speed = positive(w, f[10], "damping_speed", 3000.0, &fl->damping_speed);
+}
+
+/* The CG positions over the burn lie on the vehicle, like vehicle.mass.cg
+ * (the core's rule outside_vehicle). Runs on a valid vehicle. */
+static void check_cg_positions(const aerod_request *r, aerod_errors *errs)
+{
+    const aero_vehicle *v = &r->vehicle;
+    double length = v->nose.length;
+    for (size_t i = 0; i < v->n_body; ++i)
+        length += v->body[i].length;
+    const aerod_unit *u = r->unit;
+    for (size_t i = 0; i < r->flight.n_cg_positions; ++i) {
+        double x = r->flight.cg_positions[i];
+        if (x >= 0.0 && x <= length)
+            continue;
+        char ptr[64];
+        snprintf(ptr, sizeof ptr, "/flight/cg_positions/%zu", i);
+        aerod_errors_add(errs, "invalid_vehicle", aero_rule_name(AERO_RULE_OUTSIDE_VEHICLE), ptr,
+                         "%s (got %g %s; allowed 0 to %g %s)",
+                         aero_rule_text(AERO_RULE_OUTSIDE_VEHICLE), x / u->metres, u->name,
+                         length / u->metres, u->name);
+    }
 }
 
 bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
@@ -354,6 +470,8 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     errs->n = errs->total = 0;
     req->unit = aerod_unit_default();
     req->alpha_mach = 0.3;
+    req->flight = aero_flight_default();
+    req->limits = aero_stability_default_limits();
 
     size_t at = 0;
     const char *lex = aerod_json_lex_check(text, len, &at);
@@ -370,7 +488,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     }
     walk w;
     walk_init(&w, errs);
-    static const char *const K[] = {"vehicle", "conditions", "launch"};
+    static const char *const K[] = {"vehicle", "conditions", "launch", "flight"};
     const cJSON *f[N(K)];
     if (walk_object(&w, root, K, N(K), f)) {
         size_t saved;
@@ -391,6 +509,11 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
             read_launch(&w, f[2], req);
             walk_pop(&w, saved);
         }
+        if (f[3]) {   /* after the vehicle: cg_positions are in its unit */
+            saved = walk_push_key(&w, "flight");
+            read_flight(&w, f[3], req);
+            walk_pop(&w, saved);
+        }
     }
     cJSON_Delete(root);
     if (errs->total)
@@ -398,5 +521,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     default_conditions(req);
     /* Shape and types are right: now the physics' own rules. */
     aerod_vehicle_errors(req, errs);
+    if (errs->total == 0)
+        check_cg_positions(req, errs);
     return errs->total == 0;
 }

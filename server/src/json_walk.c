@@ -19,7 +19,8 @@ static size_t push(walk *w, const char *seg, bool escape)
     char buf[AEROD_POINTER_MAX];
     size_t n = 0;
     buf[n++] = '/';
-    for (const char *p = seg; *p && n + 2 < sizeof buf; ++p) {
+    const char *p = seg;
+    for (; *p && n + 2 < sizeof buf; ++p) {
         if (escape && (*p == '~' || *p == '/')) {   /* RFC 6901 escapes */
             buf[n++] = '~';
             buf[n++] = *p == '~' ? '0' : '1';
@@ -27,6 +28,12 @@ static size_t push(walk *w, const char *seg, bool escape)
             buf[n++] = *p;
         }
     }
+    /* A key cut short must not end inside a UTF-8 sequence. */
+    if (*p)
+        while (n > 1 && ((unsigned char)buf[n - 1] & 0xc0) == 0x80)
+            --n;
+    if (*p && n > 1 && ((unsigned char)buf[n - 1] & 0xc0) == 0xc0)
+        --n;
     if (w->ptr_len + n >= sizeof w->ptr) {
         w->overflow = true;
         return saved;

@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "aero/stability.h"
 #include "aero/vehicle.h"
 #include "api.h"
 #include "units.h"
@@ -32,6 +33,10 @@ typedef struct {
     double wind_speed;          /* m/s */
     bool has_rail_exit_speed;
     double rail_exit_speed;     /* m/s */
+    bool has_gust_speed;
+    double gust_speed;          /* m/s, U of equ. 3.2 when it is not the wind speed */
+    aero_flight flight;         /* the flight object, with the launch speeds copied in */
+    aero_stability_limits limits;   /* the verdict's thresholds: defaults, then the flight object */
 } aerod_request;
 
 #endif

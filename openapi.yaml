@@ -1,0 +1,1430 @@
+openapi: 3.1.0
+info:
+  title: aerod
+  version: 0.1.0
+  summary: Rocket aerodynamics over HTTP/JSON.
+  description: |
+    A stateless daemon that computes the aerodynamics of fin-stabilised rocket
+    vehicles: Barrowman's method and the ESDU-based extended method of R.
+    Newlands' "Rocketry aerodynamics" (Aspirespace), with a centre-of-pressure
+    breakdown per component, static margins and warnings. The command line
+    `aerod analyze FILE` and `aerod validate FILE` read the same request and
+    print the same replies (exit status 0 success, 2 bad input, 1 internal
+    error).
+
+    Conventions: positions are measured from the nose tip, aft positive, in
+    the request's length unit (`vehicle.units`, default m), which the reply
+    echoes as `units`; areas in that unit squared and volumes in it cubed;
+    coefficients on the reference area pi d^2/4 and reference length d;
+    CN_alpha per radian; angles in degrees; static margins in calibres
+    (multiples of d) and per cent of the vehicle length. Tables are columnar:
+    one array per quantity, aligned with `extended.mach` or
+    `extended.alpha.alpha_deg`.
+
+    Errors: every 4xx and 5xx reply with a body is an error document
+    (schemas/error.json) with a stable code, a message and the RFC 6901
+    pointer of the request field at fault. A path that is not listed here
+    gets 404 `not_found`; a method a path does not serve gets 405
+    `method_not_allowed` with an `Allow` header; a `Transfer-Encoding` other
+    than exactly `chunked` gets 400 `bad_transfer_encoding`; a body larger
+    than `--max-body` (default 262144 bytes) gets 413 `body_too_large`, on
+    any path. A request line or headers larger than `--connection-memory`
+    get libmicrohttpd's own 414 or 431 page (not JSON).
+
+    CORS: with `--cors-origin ORIGIN` (repeatable, `*` for any), replies
+    carry `Vary: Origin` and, for an allowed `Origin`,
+    `Access-Control-Allow-Origin`; every path answers an `OPTIONS` preflight
+    with 204.
+
+    The JSON Schemas (2020-12) of every body are served under
+    /v1/schemas/{name} and live in schemas/ beside this file.
+  license:
+    name: No licence chosen yet (all rights reserved)
+    identifier: LicenseRef-aerod-unlicensed
+security: []
+servers:
+  - url: http://127.0.0.1:8080
+    description: "`aerod serve` with its defaults (--bind 127.0.0.1 --port 8080)"
+tags:
+  - name: analysis
+    description: Aerodynamic analysis of a vehicle.
+  - name: operations
+    description: Health and version, for monitors and deployments.
+  - name: contract
+    description: This document and the JSON Schemas, served by the daemon itself.
+  - name: cors
+    description: CORS preflight answers.
+paths:
+  /v1/analyze:
+    post:
+      operationId: analyze
+      tags: [analysis]
+      summary: Analyse a vehicle
+      description: |
+        Validates the request, then runs Barrowman's method and the extended
+        (ESDU-based) method at every Mach number and angle of attack of the
+        sweep. A request with unknown keys, wrong types or values out of range
+        gets 400 with every error found; a vehicle that breaks a physical rule
+        (diameters that do not match, fins off the body, ...) gets 400
+        `invalid_vehicle` with the rule. `drag` and `stability` blocks are
+        part of the contract but not produced yet (see GET /v1/version).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: ./schemas/request.json
+            examples:
+              alpha3:
+                summary: A small three-fin model rocket (tests/data/alpha3.json)
+                value:
+                  {
+                    "vehicle": {
+                      "name": "Small three-fin model rocket",
+                      "units": "mm",
+                      "nose": {"shape": "tangent_ogive", "length": 70, "diameter": 24},
+                      "body": [{"type": "tube", "length": 230, "diameter": 24}],
+                      "fin_sets": [
+                        {
+                          "count": 3,
+                          "root_chord": 50,
+                          "tip_chord": 30,
+                          "span": 50,
+                          "sweep_length": 20,
+                          "thickness": 2.4,
+                          "position": 250,
+                          "cross_section": "rounded"
+                        }
+                      ],
+                      "mass": {"cg": 175, "cg_burnout": 165, "mass": 0.045, "pitch_inertia": 0.0004},
+                      "surface": {"finish": "paint"}
+                    },
+                    "conditions": {
+                      "mach": {"from": 0.1, "to": 0.5, "step": 0.1},
+                      "alpha_deg": [0, 2, 4, 6, 8, 10],
+                      "altitude": 0,
+                      "power": "off"
+                    },
+                    "launch": {"wind_speed": 3.0, "rail_exit_speed": 15.0}
+                  }
+      responses:
+        '200':
+          description: The analysis.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+            Vary:
+              $ref: '#/components/headers/Vary'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+          content:
+            application/json:
+              schema:
+                $ref: ./schemas/analyze-response.json
+              examples:
+                alpha3:
+                  summary: The reply for tests/data/alpha3.json
+                  value:
+                    {
+                      "units": "mm",
+                      "vehicle": {
+                        "name": "Small three-fin model rocket",
+                        "length": 300,
+                        "reference_diameter": 24,
+                        "reference_area": 452.389,
+                        "max_diameter": 24,
+                        "length_calibers": 12.5,
+                        "nose": {
+                          "shape": "tangent_ogive",
+                          "length": 70,
+                          "diameter": 24,
+                          "fineness": 2.91667,
+                          "volume": 17030.3,
+                          "planform_area": 1126.56,
+                          "planform_centroid": 43.6471
+                        },
+                        "body": [
+                          {
+                            "type": "tube",
+                            "x_fore": 70,
+                            "x_aft": 300,
+                            "fore_diameter": 24,
+                            "aft_diameter": 24,
+                            "volume": 104050,
+                            "planform_area": 5520,
+                            "planform_centroid": 115
+                          }
+                        ],
+                        "fin_sets": [
+                          {
+                            "planform_area": 2000,
+                            "mid_chord_length": 50.9902,
+                            "sweep_length": 20,
+                            "le_sweep_deg": 21.8014,
+                            "mid_chord_sweep_deg": 11.3099,
+                            "aspect_ratio": 2.5,
+                            "taper_ratio": 0.6,
+                            "mac_length": 40.8333,
+                            "mac_x": 259.167,
+                            "mac_y": 22.9167,
+                            "body_radius": 12
+                          }
+                        ]
+                      },
+                      "barrowman": {
+                        "cn_alpha": 25.725,
+                        "cp": 250.968,
+                        "cp_calibers": 10.457,
+                        "static_margin_calibers": 3.16535,
+                        "static_margin_percent": 25.3228,
+                        "static_margin_burnout_calibers": 3.58202,
+                        "static_margin_burnout_percent": 28.6561,
+                        "components": [
+                          {
+                            "name": "nose",
+                            "cn_alpha": 2,
+                            "cp": 32.62,
+                            "cp_calibers": 1.35917
+                          },
+                          {
+                            "name": "fin_sets[0]",
+                            "cn_alpha": 23.725,
+                            "cp": 269.375,
+                            "cp_calibers": 11.224,
+                            "interference_factor": 1.19355,
+                            "fin_fin_factor": 1
+                          }
+                        ]
+                      },
+                      "extended": {
+                        "mach": [
+                          0.1,
+                          0.2,
+                          0.3,
+                          0.4,
+                          0.5
+                        ],
+                        "reynolds": [
+                          698890,
+                          1397780.0,
+                          2096670.0,
+                          2795560.0,
+                          3494450.0
+                        ],
+                        "cn_alpha": [
+                          31.8755,
+                          31.9906,
+                          32.2585,
+                          32.6749,
+                          33.2519
+                        ],
+                        "cp": [
+                          248.91,
+                          249.16,
+                          249.374,
+                          249.585,
+                          249.853
+                        ],
+                        "cn_alpha_tolerance": [
+                          0.120688,
+                          0.120749,
+                          0.120789,
+                          0.120821,
+                          0.12085
+                        ],
+                        "cp_tolerance": [
+                          6.86805,
+                          6.80192,
+                          6.74759,
+                          6.69372,
+                          6.62554
+                        ],
+                        "static_margin_calibers": [
+                          3.07957,
+                          3.09001,
+                          3.09892,
+                          3.1077,
+                          3.11889
+                        ],
+                        "static_margin_percent": [
+                          24.6366,
+                          24.7201,
+                          24.7914,
+                          24.8616,
+                          24.9511
+                        ],
+                        "static_margin_burnout_calibers": [
+                          3.49624,
+                          3.50667,
+                          3.51559,
+                          3.52436,
+                          3.53555
+                        ],
+                        "static_margin_burnout_percent": [
+                          27.9699,
+                          28.0534,
+                          28.1247,
+                          28.1949,
+                          28.2844
+                        ],
+                        "inviscid": {
+                          "cn_alpha": [
+                            31.315,
+                            31.4985,
+                            31.8002,
+                            32.24,
+                            32.832
+                          ],
+                          "cp": [
+                            250.68,
+                            250.709,
+                            250.806,
+                            250.928,
+                            251.131
+                          ],
+                          "static_margin_calibers": [
+                            3.15334,
+                            3.15456,
+                            3.15859,
+                            3.16368,
+                            3.17211
+                          ]
+                        },
+                        "components": [
+                          {
+                            "name": "forebody",
+                            "cn_alpha": [
+                              2.00333,
+                              2.00667,
+                              2.01,
+                              2.02,
+                              2.03
+                            ],
+                            "cp": [
+                              32.62,
+                              32.62,
+                              32.62,
+                              32.62,
+                              32.62
+                            ],
+                            "cn_alpha_tolerance": [
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1
+                            ],
+                            "cp_tolerance": [
+                              15,
+                              15,
+                              15,
+                              15,
+                              15
+                            ]
+                          },
+                          {
+                            "name": "crossflow",
+                            "cn_alpha": [
+                              0.940295,
+                              0.954987,
+                              0.969679,
+                              0.984372,
+                              0.999064
+                            ],
+                            "cp": [
+                              161.041,
+                              161.041,
+                              161.041,
+                              161.041,
+                              161.041
+                            ],
+                            "cn_alpha_tolerance": [
+                              0.15,
+                              0.15,
+                              0.15,
+                              0.15,
+                              0.15
+                            ],
+                            "cp_tolerance": [
+                              15,
+                              15,
+                              15,
+                              15,
+                              15
+                            ]
+                          },
+                          {
+                            "name": "viscous_displacement",
+                            "cn_alpha": [
+                              0.325676,
+                              0.287067,
+                              0.267658,
+                              0.254738,
+                              0.247096
+                            ],
+                            "cp": [
+                              150,
+                              150,
+                              150,
+                              150,
+                              150
+                            ],
+                            "cn_alpha_tolerance": [
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1
+                            ],
+                            "cp_tolerance": [
+                              15,
+                              15,
+                              15,
+                              15,
+                              15
+                            ]
+                          },
+                          {
+                            "name": "viscous_friction",
+                            "cn_alpha": [
+                              0.234875,
+                              0.205027,
+                              0.190585,
+                              0.180243,
+                              0.172854
+                            ],
+                            "cp": [
+                              150,
+                              150,
+                              150,
+                              150,
+                              150
+                            ],
+                            "cn_alpha_tolerance": [
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1,
+                              0.1
+                            ],
+                            "cp_tolerance": [
+                              15,
+                              15,
+                              15,
+                              15,
+                              15
+                            ]
+                          },
+                          {
+                            "name": "fin_sets[0]",
+                            "cn_alpha": [
+                              22.9972,
+                              23.1313,
+                              23.3613,
+                              23.6977,
+                              24.1575
+                            ],
+                            "cp": [
+                              269.375,
+                              269.375,
+                              269.375,
+                              269.375,
+                              269.375
+                            ],
+                            "cn_alpha_tolerance": [
+                              0.15,
+                              0.15,
+                              0.15,
+                              0.15,
+                              0.15
+                            ],
+                            "cp_tolerance": [
+                              1.5,
+                              1.5,
+                              1.5,
+                              1.5,
+                              1.5
+                            ]
+                          },
+                          {
+                            "name": "carry_over[0]",
+                            "cn_alpha": [
+                              5.37419,
+                              5.40553,
+                              5.45927,
+                              5.53789,
+                              5.64535
+                            ],
+                            "cp": [
+                              267.652,
+                              267.637,
+                              267.623,
+                              267.599,
+                              267.576
+                            ],
+                            "cn_alpha_tolerance": [
+                              null,
+                              null,
+                              null,
+                              null,
+                              null
+                            ],
+                            "cp_tolerance": [
+                              null,
+                              null,
+                              null,
+                              null,
+                              null
+                            ]
+                          }
+                        ],
+                        "fin_models": [
+                          {
+                            "fin_set": 0,
+                            "model": "general",
+                            "reason": "aspect ratio 2.5 and taper 0.6 are not the Aspire fin's (2.029 within 5 %, 0.327 within 0.05, unswept trailing edge): Diederich below Mach 0.9, linear theory above, a Hermite bridge between",
+                            "k_tb": 1.15471,
+                            "mach_star": 1.16619
+                          }
+                        ],
+                        "alpha": {
+                          "mach": 0.3,
+                          "alpha_deg": [
+                            0,
+                            2,
+                            4,
+                            6,
+                            8,
+                            10
+                          ],
+                          "cn": [
+                            0,
+                            1.15301,
+                            2.34403,
+                            3.61039,
+                            4.95167,
+                            6.2913
+                          ],
+                          "cp": [
+                            250.254,
+                            250.449,
+                            250.977,
+                            251.246,
+                            251.451,
+                            251.682
+                          ],
+                          "static_margin_calibers": [
+                            3.13557,
+                            3.14372,
+                            3.1657,
+                            3.1769,
+                            3.18545,
+                            3.19509
+                          ],
+                          "static_margin_burnout_calibers": [
+                            3.55224,
+                            3.56039,
+                            3.58237,
+                            3.59357,
+                            3.60212,
+                            3.61176
+                          ],
+                          "components": [
+                            {
+                              "name": "forebody",
+                              "cn": [
+                                0,
+                                0.0701053,
+                                0.139869,
+                                0.208951,
+                                0.277016,
+                                0.34373
+                              ],
+                              "cp": [
+                                32.62,
+                                32.62,
+                                32.62,
+                                32.62,
+                                32.62,
+                                32.62
+                              ]
+                            },
+                            {
+                              "name": "crossflow",
+                              "cn": [
+                                0,
+                                0.0293842,
+                                0.0587685,
+                                0.102845,
+                                0.161613,
+                                0.220382
+                              ],
+                              "cp": [
+                                161.041,
+                                161.041,
+                                161.041,
+                                161.041,
+                                161.041,
+                                161.041
+                              ]
+                            },
+                            {
+                              "name": "viscous_displacement",
+                              "cn": [
+                                0,
+                                0.00933545,
+                                0.0186254,
+                                0.0278246,
+                                0.0368883,
+                                0.0457723
+                              ],
+                              "cp": [
+                                150,
+                                150,
+                                150,
+                                150,
+                                150,
+                                150
+                              ]
+                            },
+                            {
+                              "name": "viscous_friction",
+                              "cn": [
+                                0,
+                                0.00664727,
+                                0.0132621,
+                                0.0198124,
+                                0.0262662,
+                                0.0325919
+                              ],
+                              "cp": [
+                                150,
+                                150,
+                                150,
+                                150,
+                                150,
+                                150
+                              ]
+                            },
+                            {
+                              "name": "fin_sets[0]",
+                              "cn": [
+                                0,
+                                0.841005,
+                                1.71316,
+                                2.63515,
+                                3.60698,
+                                4.57881
+                              ],
+                              "cp": [
+                                269.375,
+                                269.627,
+                                269.879,
+                                270.105,
+                                270.305,
+                                270.505
+                              ]
+                            },
+                            {
+                              "name": "carry_over[0]",
+                              "cn": [
+                                0,
+                                0.196534,
+                                0.400346,
+                                0.615806,
+                                0.842911,
+                                1.07002
+                              ],
+                              "cp": [
+                                267.623,
+                                267.623,
+                                267.623,
+                                267.623,
+                                267.623,
+                                267.623
+                              ]
+                            }
+                          ]
+                        }
+                      },
+                      "warnings": [
+                        {
+                          "code": "FIN_MODEL_GENERAL",
+                          "severity": "info",
+                          "message": "fin set 0 (aspect ratio 2.5, taper 0.6) is not the Aspire planform (2.029, 0.327): the general fin model is used",
+                          "pointer": "/vehicle/fin_sets/0"
+                        },
+                        {
+                          "code": "BODY_LENGTH_OUT_OF_RANGE",
+                          "severity": "warning",
+                          "message": "cylinder length / d = 9.58333 is outside the range of ESDU 89008 (10 to 20, paper section 8)",
+                          "pointer": "/vehicle/body",
+                          "source": "ESDU 89008"
+                        },
+                        {
+                          "code": "VISCOUS_TERMS_TURBULENT",
+                          "severity": "info",
+                          "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
+                          "pointer": "/vehicle",
+                          "source": "ESDU 89008"
+                        }
+                      ]
+                    }
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    options:
+      operationId: analyzePreflight
+      tags: [cors]
+      summary: CORS preflight for /v1/analyze
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightPost'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+  /v1/validate:
+    post:
+      operationId: validate
+      tags: [analysis]
+      summary: Validate a vehicle
+      description: |
+        Reads and checks the request exactly as POST /v1/analyze does, and
+        replies with the derived geometry and the notes that do not depend on
+        Mach or angle, without running the methods. Invalid requests get the
+        same 400 errors as /v1/analyze.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: ./schemas/request.json
+            examples:
+              alpha3:
+                summary: A small three-fin model rocket (tests/data/alpha3.json)
+                value:
+                  {
+                    "vehicle": {
+                      "name": "Small three-fin model rocket",
+                      "units": "mm",
+                      "nose": {"shape": "tangent_ogive", "length": 70, "diameter": 24},
+                      "body": [{"type": "tube", "length": 230, "diameter": 24}],
+                      "fin_sets": [
+                        {
+                          "count": 3,
+                          "root_chord": 50,
+                          "tip_chord": 30,
+                          "span": 50,
+                          "sweep_length": 20,
+                          "thickness": 2.4,
+                          "position": 250,
+                          "cross_section": "rounded"
+                        }
+                      ],
+                      "mass": {"cg": 175, "cg_burnout": 165, "mass": 0.045, "pitch_inertia": 0.0004},
+                      "surface": {"finish": "paint"}
+                    },
+                    "conditions": {
+                      "mach": {"from": 0.1, "to": 0.5, "step": 0.1},
+                      "alpha_deg": [0, 2, 4, 6, 8, 10],
+                      "altitude": 0,
+                      "power": "off"
+                    },
+                    "launch": {"wind_speed": 3.0, "rail_exit_speed": 15.0}
+                  }
+      responses:
+        '200':
+          description: The request is valid; its geometry.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+            Vary:
+              $ref: '#/components/headers/Vary'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+          content:
+            application/json:
+              schema:
+                $ref: ./schemas/validate-response.json
+              examples:
+                alpha3:
+                  summary: The reply for tests/data/alpha3.json
+                  value:
+                    {
+                      "valid": true,
+                      "units": "mm",
+                      "vehicle": {
+                        "name": "Small three-fin model rocket",
+                        "length": 300,
+                        "reference_diameter": 24,
+                        "reference_area": 452.389,
+                        "max_diameter": 24,
+                        "length_calibers": 12.5,
+                        "nose": {
+                          "shape": "tangent_ogive",
+                          "length": 70,
+                          "diameter": 24,
+                          "fineness": 2.91667,
+                          "volume": 17030.3,
+                          "planform_area": 1126.56,
+                          "planform_centroid": 43.6471
+                        },
+                        "body": [
+                          {
+                            "type": "tube",
+                            "x_fore": 70,
+                            "x_aft": 300,
+                            "fore_diameter": 24,
+                            "aft_diameter": 24,
+                            "volume": 104050,
+                            "planform_area": 5520,
+                            "planform_centroid": 115
+                          }
+                        ],
+                        "fin_sets": [
+                          {
+                            "planform_area": 2000,
+                            "mid_chord_length": 50.9902,
+                            "sweep_length": 20,
+                            "le_sweep_deg": 21.8014,
+                            "mid_chord_sweep_deg": 11.3099,
+                            "aspect_ratio": 2.5,
+                            "taper_ratio": 0.6,
+                            "mac_length": 40.8333,
+                            "mac_x": 259.167,
+                            "mac_y": 22.9167,
+                            "body_radius": 12
+                          }
+                        ]
+                      },
+                      "warnings": [
+                        {
+                          "code": "FIN_MODEL_GENERAL",
+                          "severity": "info",
+                          "message": "fin set 0 (aspect ratio 2.5, taper 0.6) is not the Aspire planform (2.029, 0.327): the general fin model is used",
+                          "pointer": "/vehicle/fin_sets/0"
+                        },
+                        {
+                          "code": "BODY_LENGTH_OUT_OF_RANGE",
+                          "severity": "warning",
+                          "message": "cylinder length / d = 9.58333 is outside the range of ESDU 89008 (10 to 20, paper section 8)",
+                          "pointer": "/vehicle/body",
+                          "source": "ESDU 89008"
+                        },
+                        {
+                          "code": "VISCOUS_TERMS_TURBULENT",
+                          "severity": "info",
+                          "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
+                          "pointer": "/vehicle",
+                          "source": "ESDU 89008"
+                        }
+                      ]
+                    }
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    options:
+      operationId: validatePreflight
+      tags: [cors]
+      summary: CORS preflight for /v1/validate
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightPost'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+  /healthz:
+    get:
+      operationId: health
+      tags: [operations]
+      summary: Liveness
+      description: 200 while the daemon answers requests.
+      responses:
+        '200':
+          description: The daemon is up.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+          content:
+            application/json:
+              schema:
+                $ref: ./schemas/health.json
+              examples:
+                ok:
+                  summary: Up
+                  value: {"status": "ok"}
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowedGet'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    head:
+      operationId: healthHead
+      tags: [operations]
+      summary: Liveness, headers only
+      responses:
+        '200':
+          $ref: '#/components/responses/HeadOk'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    options:
+      operationId: healthPreflight
+      tags: [cors]
+      summary: CORS preflight for /healthz
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightGet'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+  /v1/version:
+    get:
+      operationId: version
+      tags: [operations]
+      summary: Version and methods
+      description: The release, the build's source revision and which result blocks the analysis carries.
+      responses:
+        '200':
+          description: What is running.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+          content:
+            application/json:
+              schema:
+                $ref: ./schemas/version.json
+              examples:
+                current:
+                  summary: This build
+                  value: {"name": "aerod", "version": "0.1.0", "build": "2415873-dirty", "methods": {"barrowman": true, "extended": true, "drag": false, "stability": false}}
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowedGet'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    head:
+      operationId: versionHead
+      tags: [operations]
+      summary: Version, headers only
+      responses:
+        '200':
+          $ref: '#/components/responses/HeadOk'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    options:
+      operationId: versionPreflight
+      tags: [cors]
+      summary: CORS preflight for /v1/version
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightGet'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+  /openapi.yaml:
+    get:
+      operationId: openapiDocument
+      tags: [contract]
+      summary: This document
+      description: The OpenAPI document, byte for byte as built into the daemon.
+      responses:
+        '200':
+          description: The OpenAPI 3.1 document.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+          content:
+            application/yaml:
+              schema:
+                type: string
+              examples:
+                start:
+                  summary: Its first line
+                  value: "openapi: 3.1.0\n"
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowedGet'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    head:
+      operationId: openapiDocumentHead
+      tags: [contract]
+      summary: This document, headers only
+      responses:
+        '200':
+          $ref: '#/components/responses/HeadOk'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    options:
+      operationId: openapiDocumentPreflight
+      tags: [cors]
+      summary: CORS preflight for /openapi.yaml
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightGet'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+  /v1/schemas/{name}:
+    parameters:
+      - name: name
+        in: path
+        required: true
+        description: The schema's file name in schemas/, without `.json`.
+        schema:
+          type: string
+          enum: [analyze-response, error, geometry, health, request, validate-response, vehicle, version, warning]
+        example: request
+    get:
+      operationId: schema
+      tags: [contract]
+      summary: A JSON Schema
+      description: The JSON Schema (2020-12) schemas/{name}.json, byte for byte as built into the daemon. Its `$ref`s name the other schemas by their `$id`, https://aerod.example/schemas/NAME.json, which is /v1/schemas/NAME here.
+      responses:
+        '200':
+          description: The schema document.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+          content:
+            application/json:
+              schema:
+                description: A JSON Schema 2020-12 document.
+                type: object
+                required: [$schema, $id, title]
+                properties:
+                  $schema:
+                    const: https://json-schema.org/draft/2020-12/schema
+                  $id:
+                    type: string
+                    pattern: '^https://aerod\.example/schemas/[a-z-]+\.json$'
+                  title:
+                    type: string
+              examples:
+                health:
+                  summary: schemas/health.json
+                  value:
+                    {
+                      "$schema": "https://json-schema.org/draft/2020-12/schema",
+                      "$id": "https://aerod.example/schemas/health.json",
+                      "title": "Health",
+                      "description": "The reply of GET /healthz: the daemon is up and answering.",
+                      "type": "object",
+                      "additionalProperties": false,
+                      "required": ["status"],
+                      "properties": {
+                        "status": {"description": "Always \"ok\" when the daemon answers.", "const": "ok"}
+                      }
+                    }
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowedGet'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    head:
+      operationId: schemaHead
+      tags: [contract]
+      summary: A JSON Schema, headers only
+      responses:
+        '200':
+          $ref: '#/components/responses/HeadOk'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '404':
+          $ref: '#/components/responses/NotFoundHead'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    options:
+      operationId: schemaPreflight
+      tags: [cors]
+      summary: CORS preflight for /v1/schemas/{name}
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightGet'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+components:
+  headers:
+    X-Content-Type-Options:
+      description: Always `nosniff`.
+      schema:
+        type: string
+        const: nosniff
+    Vary:
+      description: '`Origin`, when CORS origins are configured (the reply depends on the request''s Origin).'
+      schema:
+        type: string
+        const: Origin
+    Access-Control-Allow-Origin:
+      description: The request's Origin (or `*`), when it is one of the `--cors-origin` values; absent otherwise.
+      schema:
+        type: string
+    Access-Control-Allow-Headers:
+      description: Always `Content-Type`, for an allowed Origin.
+      schema:
+        type: string
+        const: Content-Type
+    Access-Control-Max-Age:
+      description: How long a browser may cache the preflight, in seconds (600), for an allowed Origin.
+      schema:
+        type: string
+        const: '600'
+  responses:
+    HeadOk:
+      description: The headers the GET reply would have, without its body.
+      headers:
+        X-Content-Type-Options:
+          $ref: '#/components/headers/X-Content-Type-Options'
+    PreflightPost:
+      description: CORS preflight answer. The CORS headers are there only when CORS is configured and the request's Origin is allowed.
+      headers:
+        Allow:
+          description: '`POST, OPTIONS`.'
+          schema:
+            type: string
+            const: POST, OPTIONS
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Allow-Methods:
+          description: '`POST, OPTIONS`, for an allowed Origin.'
+          schema:
+            type: string
+            const: POST, OPTIONS
+        Access-Control-Allow-Headers:
+          $ref: '#/components/headers/Access-Control-Allow-Headers'
+        Access-Control-Max-Age:
+          $ref: '#/components/headers/Access-Control-Max-Age'
+        Vary:
+          $ref: '#/components/headers/Vary'
+    PreflightGet:
+      description: CORS preflight answer. The CORS headers are there only when CORS is configured and the request's Origin is allowed.
+      headers:
+        Allow:
+          description: '`GET, HEAD, OPTIONS`.'
+          schema:
+            type: string
+            const: GET, HEAD, OPTIONS
+        Access-Control-Allow-Origin:
+          $ref: '#/components/headers/Access-Control-Allow-Origin'
+        Access-Control-Allow-Methods:
+          description: '`GET, HEAD, OPTIONS`, for an allowed Origin.'
+          schema:
+            type: string
+            const: GET, HEAD, OPTIONS
+        Access-Control-Allow-Headers:
+          $ref: '#/components/headers/Access-Control-Allow-Headers'
+        Access-Control-Max-Age:
+          $ref: '#/components/headers/Access-Control-Max-Age'
+        Vary:
+          $ref: '#/components/headers/Vary'
+    BadRequest:
+      description: The request is not valid JSON, does not match schemas/request.json, or breaks a physical rule (`invalid_vehicle`, with `rule`); or its Transfer-Encoding is not exactly `chunked`. Every error found is listed (at most 32).
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            invalidRequest:
+              summary: Errors of the request's form
+              value:
+                {
+                  "error": {
+                    "code": "unknown_field",
+                    "message": "is not a field of this object",
+                    "pointer": "/vehicle/colour"
+                  },
+                  "errors": [
+                    {
+                      "code": "unknown_field",
+                      "message": "is not a field of this object",
+                      "pointer": "/vehicle/colour"
+                    },
+                    {
+                      "code": "invalid_value",
+                      "message": "must be one of: conical, tangent_ogive, secant_ogive, elliptical, parabolic, power_series, haack, von_karman, lv_haack",
+                      "pointer": "/vehicle/nose/shape"
+                    },
+                    {
+                      "code": "missing_field",
+                      "message": "is required",
+                      "pointer": "/vehicle/nose/diameter"
+                    },
+                    {
+                      "code": "unknown_field",
+                      "message": "is not a field of a tube",
+                      "pointer": "/vehicle/body/0/aft_diameter"
+                    },
+                    {
+                      "code": "out_of_range",
+                      "message": "must hold 1 to 8 entries (got 0)",
+                      "pointer": "/vehicle/fin_sets"
+                    },
+                    {
+                      "code": "out_of_range",
+                      "message": "must not be less than from (1)",
+                      "pointer": "/conditions/mach/to"
+                    }
+                  ]
+                }
+            invalidVehicle:
+              summary: A vehicle that breaks physical rules
+              value:
+                {
+                  "error": {
+                    "code": "invalid_vehicle",
+                    "message": "must be greater than zero (got 0 mm)",
+                    "pointer": "/vehicle/fin_sets/0/span",
+                    "rule": "not_positive"
+                  },
+                  "errors": [
+                    {
+                      "code": "invalid_vehicle",
+                      "message": "must be greater than zero (got 0 mm)",
+                      "pointer": "/vehicle/fin_sets/0/span",
+                      "rule": "not_positive"
+                    },
+                    {
+                      "code": "invalid_vehicle",
+                      "message": "puts the root chord's trailing edge past the aft end of the body (root trailing edge at 340 mm; the body ends at 300 mm)",
+                      "pointer": "/vehicle/fin_sets/0/position",
+                      "rule": "fins_off_aft_end"
+                    }
+                  ]
+                }
+            invalidJson:
+              summary: Malformed JSON
+              value:
+                {
+                  "error": {"code": "invalid_json", "message": "malformed JSON near byte 12", "pointer": ""},
+                  "errors": [
+                    {
+                      "code": "invalid_json",
+                      "message": "malformed JSON near byte 12",
+                      "pointer": ""
+                    }
+                  ]
+                }
+            badTransferEncoding:
+              summary: Transfer-Encoding other than chunked
+              value:
+                {
+                  "error": {
+                    "code": "bad_transfer_encoding",
+                    "message": "Transfer-Encoding must be exactly 'chunked'",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "bad_transfer_encoding",
+                      "message": "Transfer-Encoding must be exactly 'chunked'",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    BadTransferEncoding:
+      description: The request's Transfer-Encoding is not exactly `chunked`.
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            badTransferEncoding:
+              summary: Transfer-Encoding other than chunked
+              value:
+                {
+                  "error": {
+                    "code": "bad_transfer_encoding",
+                    "message": "Transfer-Encoding must be exactly 'chunked'",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "bad_transfer_encoding",
+                      "message": "Transfer-Encoding must be exactly 'chunked'",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    NotFound:
+      description: No such schema (or no such path).
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            notFound:
+              summary: Unknown resource
+              value:
+                {
+                  "error": {"code": "not_found", "message": "no such resource", "pointer": ""},
+                  "errors": [{"code": "not_found", "message": "no such resource", "pointer": ""}]
+                }
+    NotFoundHead:
+      description: No such schema (or no such path); headers only.
+    MethodNotAllowed:
+      description: The path serves POST and OPTIONS only.
+      headers:
+        Allow:
+          description: '`POST, OPTIONS`.'
+          schema:
+            type: string
+            const: POST, OPTIONS
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            methodNotAllowed:
+              summary: GET on a POST route
+              value:
+                {
+                  "error": {
+                    "code": "method_not_allowed",
+                    "message": "method not allowed on this resource (see the Allow header)",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "method_not_allowed",
+                      "message": "method not allowed on this resource (see the Allow header)",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    MethodNotAllowedGet:
+      description: The path serves GET, HEAD and OPTIONS only.
+      headers:
+        Allow:
+          description: '`GET, HEAD, OPTIONS`.'
+          schema:
+            type: string
+            const: GET, HEAD, OPTIONS
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            methodNotAllowed:
+              summary: PUT on a GET route
+              value:
+                {
+                  "error": {
+                    "code": "method_not_allowed",
+                    "message": "method not allowed on this resource (see the Allow header)",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "method_not_allowed",
+                      "message": "method not allowed on this resource (see the Allow header)",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    ContentTooLarge:
+      description: The request body is larger than `--max-body` (default 262144 bytes). Sent without reading the body; the connection is closed.
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            bodyTooLarge:
+              summary: Body over the limit
+              value:
+                {
+                  "error": {
+                    "code": "body_too_large",
+                    "message": "the request body is larger than 262144 bytes",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "body_too_large",
+                      "message": "the request body is larger than 262144 bytes",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    UnsupportedMediaType:
+      description: The request's Content-Type is not `application/json` (parameters such as `; charset=utf-8` are allowed, any case).
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            unsupportedMediaType:
+              summary: A text/plain body
+              value:
+                {
+                  "error": {
+                    "code": "unsupported_media_type",
+                    "message": "the request body must be application/json",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "unsupported_media_type",
+                      "message": "the request body must be application/json",
+                      "pointer": ""
+                    }
+                  ]
+                }
+    InternalError:
+      description: The reply could not be produced (out of memory, a reply over `--max-response`, or a result that is not finite).
+      content:
+        application/json:
+          schema:
+            $ref: ./schemas/error.json
+          examples:
+            internalError:
+              summary: Reply over --max-response
+              value:
+                {
+                  "error": {
+                    "code": "internal_error",
+                    "message": "the reply exceeds the output limit",
+                    "pointer": ""
+                  },
+                  "errors": [
+                    {
+                      "code": "internal_error",
+                      "message": "the reply exceeds the output limit",
+                      "pointer": ""
+                    }
+                  ]
+                }
