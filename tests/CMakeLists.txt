@@ -33,3 +33,9 @@ set_tests_properties(readme_examples PROPERTIES TIMEOUT 60)
 add_test(NAME contract
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/contract/check_contract.sh $<TARGET_FILE:aerod>)
 set_tests_properties(contract PROPERTIES TIMEOUT 300)
+
+# `aerod check`: every verdict rule, exit codes, flags, text/json/junit/github, POST /v1/check.
+add_test(NAME check
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check/test_check.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(check PROPERTIES TIMEOUT 120)

@@ -5,9 +5,11 @@
 
 #include "aero/aero.h"
 #include "aero/extended.h"
+#include "aero/stability.h"
 #include "json_in.h"
 #include "json_ext.h"
 #include "json_out.h"
+#include "json_stability.h"
 #include "version.h"
 
 aerod_api_limits aerod_api_default_limits(void)
@@ -43,6 +45,7 @@ typedef struct {
     aero_notes notes;
     aero_extended_point *mach;
     aero_extended_alpha_point *alpha;
+    aero_stability_result stab;
 } analysis;
 
 static int degenerate(aerod_outbuf *out)
@@ -79,6 +82,10 @@ static int run_methods(aerod_route route, const aerod_request *req, analysis *a,
         return degenerate(out);
     if (st != AERO_OK)
         return internal_error(out, "a method failed on a validated vehicle");
+    aero_stability_input si = {v, &a->g, &a->b, &a->s, a->mach, req->n_mach, a->alpha,
+                               req->n_alpha};
+    if (aero_stability_analyze(&si, &req->flight, &req->limits, &a->stab) != AERO_OK)
+        return internal_error(out, "the stability analysis failed on a validated vehicle");
     return 0;
 }
 
@@ -102,16 +109,29 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
     if (status == 0) {
         jw w;
         jw_init(&w, out);
-        jw_object(&w);
-        if (route == AEROD_ROUTE_VALIDATE)
-            jw_kbool(&w, "valid", true);
-        aerod_write_vehicle(&w, req, &a->g);
-        if (route == AEROD_ROUTE_ANALYZE) {
-            aerod_write_barrowman(&w, req, &a->g, &a->b);
-            aerod_write_extended(&w, req, &a->s, a->mach, req->n_mach, a->alpha, req->n_alpha);
+        aerod_stability_view view = {req, &a->g, &a->s, a->mach, req->n_mach, a->alpha,
+                                     req->n_alpha, &a->notes, &a->stab};
+        if (route == AEROD_ROUTE_CHECK) {
+            aerod_write_check(&w, &view);
+        } else {
+            jw_object(&w);
+            if (route == AEROD_ROUTE_VALIDATE)
+                jw_kbool(&w, "valid", true);
+            aerod_write_vehicle(&w, req, &a->g);
+            if (route == AEROD_ROUTE_ANALYZE) {
+                aerod_write_barrowman(&w, req, &a->g, &a->b);
+                aerod_write_extended(&w, req, &a->s, a->mach, req->n_mach, a->alpha,
+                                     req->n_alpha);
+                /* Like the margins, the block needs a CG; without one the
+                 * NO_CG finding is among the warnings. */
+                if (a->stab.has_margin)
+                    aerod_write_stability(&w, &view);
+                aerod_write_all_warnings(&w, &view);
+            } else {
+                aerod_write_notes(&w, req, &a->notes);
+            }
+            jw_object_end(&w);
         }
-        aerod_write_notes(&w, req, &a->notes);
-        jw_object_end(&w);
         status = 200;
         if (!jw_ok(&w)) {
             bool over = out->failed;
@@ -126,8 +146,52 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
     return status;
 }
 
-int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const char *body,
-                     size_t len, aerod_outbuf *out)
+/* The flags of `aerod check` over the request's own values. */
+static void apply_overrides(const aerod_check_overrides *o, aerod_request *r)
+{
+    if (!o)
+        return;
+    aero_stability_limits *l = &r->limits;
+    aero_flight *f = &r->flight;
+    if (o->has_min_margin)
+        l->min_margin = o->min_margin;
+    if (o->has_recommended_margin) {
+        l->has_recommended_margin = true;
+        l->recommended_margin = o->recommended_margin;
+    }
+    if (o->has_weathercock)
+        l->weathercock = o->weathercock;
+    if (o->has_slender_calibers)
+        l->slender_calibers = o->slender_calibers;
+    if (o->has_gust_limit)
+        l->gust_limit_deg = o->gust_limit_deg;
+    if (o->has_profile) {
+        f->has_profile = true;
+        f->profile = (aero_profile)o->profile;
+    }
+    if (o->has_stage)
+        f->stage = o->stage;
+    if (o->has_peak_mach) {
+        f->has_peak_mach = true;
+        f->peak_mach = o->peak_mach;
+    }
+    if (o->has_peak_altitude) {
+        f->has_peak_altitude = true;
+        f->peak_altitude = o->peak_altitude;
+    }
+    if (o->has_wind_speed) {
+        r->has_wind_speed = f->has_wind_speed = true;
+        r->wind_speed = f->wind_speed = o->wind_speed;
+    }
+    if (o->has_rail_exit_speed) {
+        r->has_rail_exit_speed = f->has_rail_exit_speed = true;
+        r->rail_exit_speed = f->rail_exit_speed = o->rail_exit_speed;
+    }
+}
+
+static int handle(aerod_route route, const aerod_api_limits *limits,
+                  const aerod_check_overrides *overrides, const char *body, size_t len,
+                  aerod_outbuf *out)
 {
     /* cJSON needs the NUL inside the length it is given. */
     char *text = malloc(len + 1);
@@ -139,15 +203,29 @@ int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const ch
     } else {
         memcpy(text, body, len);
         text[len] = '\0';
-        if (aerod_parse_request(text, len, limits, req, errs))
+        if (aerod_parse_request(text, len, limits, req, errs)) {
+            apply_overrides(overrides, req);
             status = analyze(route, req, out);
-        else
+        } else {
             status = reply_errors(out, errs, 400);
+        }
     }
     free(text);
     free(req);
     free(errs);
     return status;
+}
+
+int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const char *body,
+                     size_t len, aerod_outbuf *out)
+{
+    return handle(route, limits, NULL, body, len, out);
+}
+
+int aerod_api_check(const aerod_api_limits *limits, const aerod_check_overrides *overrides,
+                    const char *body, size_t len, aerod_outbuf *out)
+{
+    return handle(AEROD_ROUTE_CHECK, limits, overrides, body, len, out);
 }
 
 void aerod_api_error(aerod_outbuf *out, const char *code, const char *message,
@@ -174,7 +252,7 @@ void aerod_api_version(aerod_outbuf *out)
     jw_kbool(&w, "barrowman", true);
     jw_kbool(&w, "extended", true);
     jw_kbool(&w, "drag", false);
-    jw_kbool(&w, "stability", false);
+    jw_kbool(&w, "stability", true);
     jw_object_end(&w);
     jw_object_end(&w);
 }

@@ -192,6 +192,7 @@ static enum MHD_Result answer_api(const aerod_http_server *srv, struct MHD_Conne
                                   request *rq)
 {
     aerod_route api = rq->route.kind == AEROD_HTTP_ANALYZE ? AEROD_ROUTE_ANALYZE
+                      : rq->route.kind == AEROD_HTTP_CHECK ? AEROD_ROUTE_CHECK
                                                            : AEROD_ROUTE_VALIDATE;
     aerod_outbuf out;
     aerod_outbuf_init(&out, srv->cfg->max_response);
@@ -219,6 +220,7 @@ static enum MHD_Result answer(const aerod_http_server *srv, struct MHD_Connectio
     switch (rq->route.kind) {
     case AEROD_HTTP_ANALYZE:
     case AEROD_HTTP_VALIDATE:
+    case AEROD_HTTP_CHECK:
         return answer_api(srv, c, rq);
     case AEROD_HTTP_VERSION: {
         aerod_outbuf out;

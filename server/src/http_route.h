@@ -8,6 +8,7 @@
 typedef enum {
     AEROD_HTTP_ANALYZE,   /* POST: aerod_api_handle */
     AEROD_HTTP_VALIDATE,  /* POST: aerod_api_handle */
+    AEROD_HTTP_CHECK,     /* POST: aerod_api_handle */
     AEROD_HTTP_HEALTH,    /* GET: fixed JSON */
     AEROD_HTTP_VERSION,   /* GET: aerod_api_version */
     AEROD_HTTP_ASSET      /* GET: an embedded file */

@@ -1,10 +1,11 @@
-/* aerod: `aerod analyze FILE`, `aerod serve`. */
+/* aerod: `aerod analyze FILE`, `aerod check FILE...`, `aerod serve`. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
+#include "check.h"
 #include "serve.h"
 
 /* Request files are small; this caps a mistaken `aerod analyze /dev/zero`. */
@@ -15,6 +16,8 @@ static void usage(FILE *f)
 {
     fputs("usage: aerod analyze FILE|-     analyse one request file, print the reply JSON\n"
           "       aerod validate FILE|-    validate it and print the derived geometry\n"
+          "       aerod check [OPTIONS] FILE...  stability verdict of vehicle files for CI\n"
+          "                                (aerod check --help; exit 0 pass, 1 fail, 2 bad input)\n"
           "       aerod serve [OPTIONS]    run the HTTP daemon (aerod serve --help)\n"
           "exit status: 0 success, 2 bad input or usage, 1 internal error\n",
           f);
@@ -95,6 +98,8 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "serve") == 0)
         return aerod_serve_main(argc - 1, argv + 1);
+    if (strcmp(cmd, "check") == 0)
+        return aerod_check_main(argc - 1, argv + 1);
     if ((strcmp(cmd, "analyze") == 0 || strcmp(cmd, "validate") == 0) && argc == 3)
         return run_route(strcmp(cmd, "analyze") == 0 ? AEROD_ROUTE_ANALYZE : AEROD_ROUTE_VALIDATE,
                          argv[2]);

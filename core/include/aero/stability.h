@@ -1,0 +1,400 @@
+/* Stability over the flight envelope (paper sections 3.2, 4 and 7): static
+ * margins vs Mach from both methods and vs angle of attack, at every CG
+ * position; the suggested margins of the paper's table (its Ref. 5) applied
+ * to a flight profile; the one-calibre minimum; the transonic loss; the gust
+ * angle at rail exit (3.2); the corrective and damping moments (4.2, 4.9,
+ * 4.19, 4.20); natural frequency, damping ratio and the wavelength of yaw
+ * (section 7); a verdict with every reason.
+ *
+ * Pure functions over the other methods' results: no I/O, no allocation.
+ * The findings name their input (a vehicle field, a flight or launch field,
+ * the Mach or angle list) so the caller can point at it; the caller words
+ * them. SI units throughout (metres, m/s, kg, radians unless _deg). */
+#ifndef AERO_STABILITY_H
+#define AERO_STABILITY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "aero/barrowman.h"
+#include "aero/extended.h"
+#include "aero/geometry.h"
+#include "aero/notes.h"
+#include "aero/status.h"
+#include "aero/vehicle.h"
+
+/* ---- Thresholds and their sources ------------------------------------ */
+
+/* "One calibre of Barrowman static stability has been found from trial and
+ * error to be a good minimum margin" (section 4, "One calibre"). */
+#define AERO_STAB_MIN_MARGIN 1.0
+/* Margin above which the vehicle weathercocks into the wind (issue 6: a
+ * configurable threshold, default 3 calibres; reported as info). */
+#define AERO_STAB_WEATHERCOCK 3.0
+/* "Very long, slender vehicle: add 1.0" (the table of section 4). The paper
+ * gives no number for "very long"; aerod calls a vehicle slender above 20
+ * calibres of length: the top of ESDU 89008's cylinder range (10 to 20
+ * calibres of cylinder) and just short of the end of ESDU 89014's range of
+ * vehicle lengths (6 to 22.3 calibres, section 8), past which the crossflow
+ * lift that grows with L/d, and body bending, leave the data behind. */
+#define AERO_STAB_SLENDER_CALIBERS 20.0
+#define AERO_STAB_SLENDER_ADDITION 1.0
+/* Gust angle above which Barrowman's small-angle assumption fails and the
+ * launcher is too short (section 3, equ. 3.2; issue 6): 5 degrees. */
+#define AERO_STAB_GUST_LIMIT_DEG 5.0
+/* Mean wind from which a flight counts as "windy": Beaufort force 3 (gentle
+ * breeze, 3.4 m/s and up; leaves and twigs in constant motion). */
+#define AERO_STAB_WINDY_WIND_SPEED 3.4
+/* Peak altitude from which a flight "encounters the jetstream": jet streams
+ * blow near the tropopause, 9 to 16 km up. */
+#define AERO_STAB_JETSTREAM_ALTITUDE 9000.0
+/* The transonic zone of the paper: 0.8 < Mach < 1.2 (section 6, and the
+ * ESDU 89008 caveat of section 8). */
+#define AERO_STAB_TRANSONIC_LO 0.8
+#define AERO_STAB_TRANSONIC_HI 1.2
+/* A transonic loss of this many calibres or more is a warning ("a large part
+ * of one calibre can vanish here", section 4); a smaller loss is info. */
+#define AERO_STAB_TRANSONIC_LOSS_WARNING 0.5
+/* The guard of equ. 4.9: V is limited to >= 1.0 m/s in the damping angles. */
+#define AERO_STAB_DAMPING_MIN_SPEED 1.0
+/* Fin sets outside the data: the fin lift vs angle and the CP shift with
+ * angle are the Aspire fin's (aspect ratio 2.029) applied to every planform;
+ * outside a factor of about two of it (1.0 to 4.0) a planform's own
+ * non-linear lift (leading-edge vortex lift at low aspect ratio, earlier
+ * stall at high) differs markedly from that shape. The ESDU fin sheets
+ * (93034, 90013) are for thin wings; thin-wing theory is taken to hold up
+ * to 10 % thickness over the mean aerodynamic chord. */
+#define AERO_STAB_FIN_AR_LO 1.0
+#define AERO_STAB_FIN_AR_HI 4.0
+#define AERO_STAB_FIN_THICKNESS_RATIO 0.10
+/* "For slope of boat-tail angles greater than about 10 degrees, the flow
+ * separates" (section 8, ESDU 87033). */
+#define AERO_STAB_BOATTAIL_SEPARATION_DEG 10.0
+
+#define AERO_MAX_CG_POSITIONS 32
+#define AERO_STAB_MAX_CG (2 + AERO_MAX_CG_POSITIONS)
+#define AERO_STAB_MAX_FINDINGS 64
+
+/* ---- The suggested-margin table (section 4, from the paper's Ref. 5) ---- */
+
+typedef enum {
+    AERO_PROFILE_CALM,        /* "Dead calm" */
+    AERO_PROFILE_WINDY,       /* "Windy" */
+    AERO_PROFILE_JETSTREAM,   /* "Encounters the Jetstream" */
+    AERO_PROFILE_TRANSONIC,   /* "Goes transonic" */
+    AERO_PROFILE_COUNT
+} aero_profile;
+
+typedef struct {
+    double lo, hi;            /* calibres; lo == hi where the table gives one value */
+} aero_margin_range;
+
+/* The table's suggested margin for a profile and stage (1 or 2): calm
+ * 1.0-1.5 / 1.0, windy 1.5-2.0 / 1.0, jetstream 2.0 / 2.0, transonic 2.0 /
+ * 2.0. Any stage other than 2 reads the first-stage column. */
+aero_margin_range aero_suggested_margin(aero_profile p, int stage);
+/* "calm", "windy", "jetstream", "transonic"; "unknown" otherwise. */
+const char *aero_profile_name(aero_profile p);
+
+/* ---- Inputs ----------------------------------------------------------- */
+
+/* The flight the vehicle is checked for. */
+typedef struct {
+    bool has_profile;
+    aero_profile profile;      /* declared; rows implied by the numbers below are added */
+    int stage;                 /* 1 or 2 */
+    bool has_peak_mach;
+    double peak_mach;          /* limits the Mach envelope; >= 0.8 adds "transonic" */
+    bool has_peak_altitude;
+    double peak_altitude;      /* m; >= the jetstream altitude adds "jetstream" */
+    bool has_wind_speed;
+    double wind_speed;         /* m/s, the mean wind at the pad; adds "windy" */
+    bool has_gust_speed;
+    double gust_speed;         /* m/s, U of equ. 3.2 (default: the wind speed) */
+    bool has_rail_exit_speed;
+    double rail_exit_speed;    /* m/s, V of equ. 3.2 */
+    bool has_damping_speed;
+    double damping_speed;      /* m/s (default: the rail-exit speed, else alpha_mach) */
+    size_t n_cg_positions;
+    double cg_positions[AERO_MAX_CG_POSITIONS];   /* CG over the burn, nose tip to CG */
+} aero_flight;
+
+/* The thresholds of the verdict. */
+typedef struct {
+    double min_margin;              /* calibres: below it the vehicle fails */
+    bool has_recommended_margin;    /* replaces the table's suggested margin */
+    double recommended_margin;
+    double weathercock;             /* calibres: above it, info */
+    double slender_calibers;        /* L/d above which the table adds 1.0 */
+    double gust_limit_deg;
+    double windy_wind_speed;        /* m/s */
+    double jetstream_altitude;      /* m */
+} aero_stability_limits;
+
+/* The defaults above; a flight with stage 1 and nothing else. */
+aero_stability_limits aero_stability_default_limits(void);
+aero_flight aero_flight_default(void);
+
+/* The other methods' results the analysis reads. mach[] and alpha[] may be
+ * empty (n = 0); alpha[] are at setup->alpha_mach. */
+typedef struct {
+    const aero_vehicle *vehicle;
+    const aero_geometry *geometry;
+    const aero_barrowman_result *barrowman;
+    const aero_extended_setup *setup;
+    const aero_extended_point *mach;
+    size_t n_mach;
+    const aero_extended_alpha_point *alpha;
+    size_t n_alpha;
+} aero_stability_input;
+
+/* ---- Results ---------------------------------------------------------- */
+
+typedef enum { AERO_VERDICT_PASS, AERO_VERDICT_WARN, AERO_VERDICT_FAIL } aero_verdict;
+/* "pass", "warn", "fail". */
+const char *aero_verdict_name(aero_verdict v);
+
+typedef enum {
+    AERO_CG_LAUNCH,           /* vehicle.mass.cg */
+    AERO_CG_BURNOUT,          /* vehicle.mass.cg_burnout */
+    AERO_CG_POSITION          /* flight.cg_positions[index] */
+} aero_cg_kind;
+
+typedef enum { AERO_METHOD_BARROWMAN, AERO_METHOD_EXTENDED } aero_stab_method;
+
+/* Margins at one CG position. */
+typedef struct {
+    aero_cg_kind kind;
+    size_t index;
+    double x;                       /* nose tip to CG */
+    aero_margin barrowman;          /* Mach-independent (technically Mach 0) */
+    bool has_mach;                  /* the Mach envelope holds points */
+    aero_margin ext_min, ext_max;   /* extended, over the envelope */
+    double ext_min_mach, ext_max_mach;
+    aero_margin min;                /* the lower of both methods */
+    aero_stab_method min_method;
+    double min_mach;                /* 0 for Barrowman */
+    /* Transonic loss: the largest margin before Mach 0.8 less the smallest
+     * in 0.8..1.2 (negative: the margin grows through the zone); both sides
+     * of the envelope must hold points. */
+    bool has_transonic;
+    double subsonic_max, subsonic_max_mach;
+    double transonic_min, transonic_min_mach;
+    double transonic_loss;
+    /* Margin vs angle of attack (low subsonic, the alpha block); the angles
+     * are |alpha| (the method is symmetric in alpha). The crossings are the
+     * first angles, by linear interpolation between the points in increasing
+     * angle, where the margin falls to the threshold; absent if it never does
+     * within the points (the first point, if it is already at or below). */
+    bool has_alpha;
+    double alpha_min_margin, alpha_min_at_deg;
+    bool has_alpha_at_min_margin;
+    double alpha_at_min_margin_deg;
+    bool has_alpha_at_recommended;
+    double alpha_at_recommended_deg;
+    bool has_alpha_at_zero;
+    double alpha_at_zero_deg;
+    bool has_gust_margin;           /* the margin at the gust angle, interpolated */
+    double gust_margin;
+} aero_cg_stability;
+
+typedef struct {
+    int stage;
+    bool applies[AERO_PROFILE_COUNT];   /* calm always; declared; derived */
+    bool declared[AERO_PROFILE_COUNT];
+    bool derived[AERO_PROFILE_COUNT];   /* implied by wind, peak altitude, peak Mach */
+    aero_profile governing;             /* the applicable row with the largest margin */
+    aero_margin_range table;            /* its row */
+    double length_calibers;
+    bool slender;
+    double addition;                    /* AERO_STAB_SLENDER_ADDITION or 0 */
+    double recommended;                 /* table.lo + addition, or the override */
+    double recommended_hi;              /* table.hi + addition, or the override */
+    bool overridden;
+} aero_stab_recommendation;
+
+typedef struct {
+    bool has_angle;                 /* gust and rail-exit speeds known */
+    double gust_speed, rail_exit_speed;
+    double angle_deg;               /* atan(U / V), equ. 3.2 */
+    bool has_min_rail_exit_speed;   /* a gust speed is known */
+    double min_rail_exit_speed;     /* U / tan(limit) */
+    bool has_margin;
+    double margin;                  /* the lowest over the CG positions */
+    size_t margin_cg;
+} aero_stab_gust;
+
+typedef enum {
+    AERO_SPEED_DAMPING_SPEED,       /* flight.damping_speed */
+    AERO_SPEED_RAIL_EXIT,           /* launch.rail_exit_speed */
+    AERO_SPEED_ALPHA_MACH           /* the alpha block's Mach at the altitude */
+} aero_speed_source;
+
+/* One lift term of the damping sums: a component's CN_alpha at its CP. */
+typedef struct {
+    double cn_alpha;                /* per radian */
+    double cp;                      /* nose tip to CP */
+} aero_lift_term;
+
+typedef struct {
+    aero_ext_kind kind;             /* set by aero_stability_analyze (the extended */
+    size_t index;                   /* method's components); 0 from aero_damping_compute */
+    double cn_alpha, cp;
+    double arm;                     /* cp - cg: aft positive */
+    double corrective;              /* its share of C1, N m / rad */
+    double damping;                 /* its share of C2A, N m s / rad */
+} aero_damping_term;
+
+/* The single-plane pitch oscillation about the CG. Sign convention of 4.2:
+ * CM_CG = -sum CN_i (x_i - x_cg) / d, so cm_alpha < 0 restores. */
+typedef struct {
+    bool valid;
+    double speed;                   /* V, m/s */
+    double guarded_speed;           /* max(V, 1.0): the V of the angles 4.9 */
+    double mach, density;
+    aero_speed_source source;
+    double cg;
+    double d, area;
+    double cn_alpha;                /* sum CN_alpha_i */
+    double cm_alpha;                /* per radian, 4.2 */
+    double dynamic_pressure;        /* 1/2 rho V^2 */
+    /* C1 = q S d (-cm_alpha) = q S sum CN_alpha_i (x_i - x_cg), N m / rad:
+     * the corrective (restoring) moment per radian (4.2, 4.3). */
+    double corrective_moment;
+    /* C2A = CH / theta_dot = 1/2 rho V^2 S sum CN_alpha_i l_i^2 / max(V, 1),
+     * N m s / rad: 4.19 with the angles of 4.9; 4.20 when V >= 1. */
+    double damping_moment;
+    size_t n_terms;
+    aero_damping_term terms[AERO_MAX_EXT_COMPONENTS];
+    bool has_inertia;
+    double inertia;                 /* kg m^2 about the CG */
+    bool oscillates;                /* cm_alpha < 0 and V > 0 */
+    double natural_frequency;       /* omega = sqrt(C1 / I), rad/s */
+    double damping_ratio;           /* zeta = C2A / (2 sqrt(I C1)) */
+    bool has_wavelength;            /* cm_alpha < 0 */
+    double wavelength;              /* sigma = 2 pi sqrt(I / (1/2 rho S d (-cm_alpha))), m */
+} aero_damping;
+
+typedef enum {
+    AERO_STAB_NO_CG,                      /* error: no CG, no margin */
+    AERO_STAB_MARGIN_NEGATIVE,            /* error: CP ahead of the CG: unstable */
+    AERO_STAB_MARGIN_BELOW_MINIMUM,       /* error: under the one-calibre minimum */
+    AERO_STAB_MARGIN_BELOW_RECOMMENDED,   /* warning: under the table's suggested margin */
+    AERO_STAB_MARGIN_WEATHERCOCK,         /* info: over the weathercocking threshold */
+    AERO_STAB_CG_MOVES_AFT,               /* info: a later CG gives less margin than launch */
+    AERO_STAB_TRANSONIC_MARGIN_LOSS,      /* warning >= 0.5 calibres, else info */
+    AERO_STAB_TRANSONIC_NOT_ANALYSED,     /* warning: goes transonic, no point in 0.8..1.2 */
+    AERO_STAB_PEAK_MACH_BEYOND_SWEEP,     /* warning: the sweep stops short of the peak */
+    AERO_STAB_SLENDER_VEHICLE,            /* info: the table's +1.0 applies */
+    AERO_STAB_ALPHA_MARGIN_BELOW_MINIMUM, /* info: the margin falls under the minimum at angle */
+    AERO_STAB_ALPHA_MARGIN_ZERO,          /* warning: the margin reaches zero at angle */
+    AERO_STAB_GUST_ANGLE_HIGH,            /* warning: gust angle over the limit */
+    AERO_STAB_GUST_MARGIN_NEGATIVE,       /* error: unstable at the gust angle */
+    AERO_STAB_GUST_MARGIN_BELOW_MINIMUM,  /* warning: under the minimum at the gust angle */
+    AERO_STAB_GUST_ANGLE_OUTSIDE_SWEEP,   /* warning: the angle list stops short of the gust */
+    AERO_STAB_BOATTAIL_SEPARATION,        /* warning: half-angle over 10 degrees */
+    AERO_STAB_FIN_ASPECT_RATIO,           /* warning: fin aspect ratio outside the data */
+    AERO_STAB_FIN_THICKNESS,              /* warning: fin thickness outside the data */
+    AERO_STAB_DAMPING_SINGLE_PLANE,       /* info: the analysis underestimates damping */
+    AERO_STAB_DAMPING_NEGATIVE,           /* warning: C2A <= 0 */
+    AERO_STAB_NO_PITCH_INERTIA,           /* info: no frequency, damping ratio, wavelength */
+    AERO_STAB_CODE_COUNT
+} aero_stab_code;
+
+/* The stable upper-case code ("MARGIN_BELOW_MINIMUM"). */
+const char *aero_stab_code_name(aero_stab_code c);
+
+/* The input a finding is about. */
+typedef enum {
+    AERO_STAB_IN_VEHICLE,           /* part, index, field */
+    AERO_STAB_IN_CG_POSITION,       /* flight.cg_positions[index] */
+    AERO_STAB_IN_PROFILE,           /* flight.profile */
+    AERO_STAB_IN_PEAK_MACH,
+    AERO_STAB_IN_PEAK_ALTITUDE,
+    AERO_STAB_IN_WIND_SPEED,
+    AERO_STAB_IN_GUST_SPEED,
+    AERO_STAB_IN_RAIL_EXIT_SPEED,
+    AERO_STAB_IN_DAMPING_SPEED,
+    AERO_STAB_IN_MACH,              /* conditions.mach */
+    AERO_STAB_IN_ALPHA              /* conditions.alpha_deg */
+} aero_stab_input_kind;
+
+/* One finding. value and limit are the numbers of the rule (see each code
+ * in docs/warnings.md); extra is a second number some codes carry. */
+typedef struct {
+    aero_stab_code code;
+    aero_severity severity;
+    aero_stab_input_kind input;
+    aero_part part;
+    size_t index;
+    aero_field field;
+    bool has_cg;
+    size_t cg;                      /* index into the result's cg[] */
+    double value, limit, extra;
+    aero_stab_method method;        /* margin findings: which method */
+    bool has_mach;
+    double mach;
+    bool has_alpha;
+    double alpha_deg;
+    bool duplicates_note;           /* the methods' notes carry the same code */
+} aero_stab_finding;
+
+typedef struct {
+    aero_verdict verdict;
+    aero_stability_limits limits;   /* as applied */
+    bool has_margin;                /* at least one CG */
+    aero_margin min;                /* the governing minimum over CGs and methods */
+    aero_stab_method min_method;
+    double min_mach;
+    size_t min_cg;
+    aero_stab_recommendation rec;
+    bool has_peak_mach;
+    double peak_mach;
+    size_t n_envelope;              /* Mach points inside the envelope */
+    double max_mach;                /* the largest Mach of the sweep (0 if none) */
+    size_t n_cg;
+    aero_cg_stability cg[AERO_STAB_MAX_CG];
+    aero_stab_gust gust;
+    aero_damping damping;
+    size_t n_findings;
+    size_t findings_dropped;
+    aero_stab_finding findings[AERO_STAB_MAX_FINDINGS];
+} aero_stability_result;
+
+/* Runs every rule. AERO_E_ARG for a NULL pointer or an input whose vehicle,
+ * geometry, Barrowman result or setup is missing, or limits that are not
+ * finite; otherwise AERO_OK (a vehicle without a CG gets a NO_CG finding
+ * and the verdict fail). The damping block evaluates the extended method
+ * once more, at the damping speed's Mach. */
+aero_status aero_stability_analyze(const aero_stability_input *in, const aero_flight *flight,
+                                   const aero_stability_limits *limits,
+                                   aero_stability_result *out);
+
+/* ---- The formulas, exposed for the tests and other callers ------------ */
+
+/* Gust angle atan(U / V) in degrees (equ. 3.2); 90 when V is 0. */
+double aero_gust_angle_deg(double gust_speed, double vehicle_speed);
+/* The smallest rail-exit speed keeping the gust angle at or under
+ * limit_deg: U / tan(limit). */
+double aero_min_rail_exit_speed(double gust_speed, double limit_deg);
+
+/* The first angle (degrees, >= 0, taken as |alpha_deg[i]|, in increasing
+ * order) at which margin[] falls to threshold, by linear interpolation;
+ * false if it never does. The first angle itself when its margin is already
+ * at or below. */
+bool aero_margin_crossing(const double *alpha_deg, const double *margin, size_t n,
+                          double threshold, double *out_deg);
+/* margin[] at angle alpha_deg (>= 0) by linear interpolation over
+ * |alpha_deg[i]|; false when alpha_deg lies beyond the largest angle. Below
+ * the smallest angle the smallest angle's margin is used. */
+bool aero_margin_at_angle(const double *alpha_deg, const double *margin, size_t n,
+                          double at_deg, double *out);
+
+/* The damping block from lift terms about a CG (d reference diameter, area
+ * reference area, density kg/m^3, speed m/s >= 0). inertia <= 0 or
+ * has_inertia false: no frequency, ratio or wavelength. AERO_E_ARG for NULL
+ * pointers, n over AERO_MAX_EXT_COMPONENTS, or values not finite/positive. */
+aero_status aero_damping_compute(const aero_lift_term *terms, size_t n, double cg, double d,
+                                 double area, double density, double speed, bool has_inertia,
+                                 double inertia, aero_damping *out);
+
+#endif

@@ -1,0 +1,25 @@
+/* Margin vs angle of attack as a series of points: given arrays, or the
+ * extended method's angle points about a CG. Private to the stability files. */
+#ifndef AERO_STABILITY_SERIES_H
+#define AERO_STABILITY_SERIES_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "aero/extended.h"
+
+typedef struct {
+    size_t n;
+    const double *alpha_deg;                /* arrays (when pts is NULL) */
+    const double *margin;
+    const aero_extended_alpha_point *pts;   /* or points, margins about cg */
+    double cg, d;
+} aero_series;
+
+/* |alpha| of point i in degrees, and its margin in calibres. */
+double aero_series_angle(const aero_series *s, size_t i);
+double aero_series_margin(const aero_series *s, size_t i);
+/* See aero_margin_crossing() and aero_margin_at_angle(). */
+bool aero_series_crossing(const aero_series *s, double threshold, double *out_deg);
+bool aero_series_at(const aero_series *s, double at_deg, double *out);
+
+#endif
