@@ -647,6 +647,247 @@ paths:
                           ]
                         }
                       },
+                      "stability": {
+                        "verdict": "warn",
+                        "min_static_margin_calibers": 3.07957,
+                        "min_static_margin_percent": 24.6366,
+                        "at_mach": 0.1,
+                        "method": "extended",
+                        "at_cg": "cg",
+                        "cg": 175,
+                        "reasons": [
+                          {
+                            "code": "GUST_ANGLE_HIGH",
+                            "severity": "warning",
+                            "message": "a gust of 3 m/s at the rail-exit speed of 15 m/s gives an angle of attack of 11.3 deg (equ. 3.2), over 5 deg: Barrowman's small-angle assumption fails and the launcher is too short; the rail-exit speed must be at least 34.3 m/s",
+                            "pointer": "/launch/rail_exit_speed",
+                            "source": "equ. 3.2",
+                            "alpha_deg": 11.3099
+                          },
+                          {
+                            "code": "GUST_ANGLE_OUTSIDE_SWEEP",
+                            "severity": "warning",
+                            "message": "the gust angle at rail exit is 11.3 deg but the angle-of-attack sweep stops at 10 deg: the margin at the gust angle is not known (extend conditions.alpha_deg)",
+                            "pointer": "/conditions/alpha_deg",
+                            "alpha_deg": 11.3099
+                          }
+                        ],
+                        "thresholds": {
+                          "min_margin_calibers": 1,
+                          "recommended_margin_calibers": 1,
+                          "weathercock_calibers": 3,
+                          "slender_calibers": 20,
+                          "gust_limit_deg": 5,
+                          "windy_wind_speed": 3.4,
+                          "jetstream_altitude": 9000,
+                          "transonic_mach": [
+                            0.8,
+                            1.2
+                          ],
+                          "transonic_loss_warning_calibers": 0.5,
+                          "fin_aspect_ratio": [
+                            1,
+                            4
+                          ],
+                          "fin_thickness_ratio": 0.1,
+                          "boattail_separation_deg": 10
+                        },
+                        "recommendation": {
+                          "stage": 1,
+                          "profiles": [
+                            {
+                              "profile": "calm",
+                              "from": "baseline",
+                              "suggested_margin_calibers": [
+                                1,
+                                1.5
+                              ]
+                            }
+                          ],
+                          "governing_profile": "calm",
+                          "table_margin_calibers": [
+                            1,
+                            1.5
+                          ],
+                          "length_calibers": 12.5,
+                          "slender": false,
+                          "slender_addition_calibers": 0,
+                          "recommended_margin_calibers": 1,
+                          "suggested_range_calibers": [
+                            1,
+                            1.5
+                          ],
+                          "overridden": false
+                        },
+                        "envelope": {
+                          "mach_points": 5,
+                          "max_mach_analysed": 0.5
+                        },
+                        "margins": [
+                          {
+                            "source": "cg",
+                            "pointer": "/vehicle/mass/cg",
+                            "cg": 175,
+                            "barrowman_calibers": 3.16535,
+                            "barrowman_percent": 25.3228,
+                            "extended_calibers": [
+                              3.07957,
+                              3.09001,
+                              3.09892,
+                              3.1077,
+                              3.11889
+                            ],
+                            "extended_percent": [
+                              24.6366,
+                              24.7201,
+                              24.7914,
+                              24.8616,
+                              24.9511
+                            ],
+                            "extended_min_calibers": 3.07957,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 3.11889,
+                            "extended_max_at_mach": 0.5,
+                            "min_calibers": 3.07957,
+                            "min_percent": 24.6366,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                3.13557,
+                                3.14372,
+                                3.1657,
+                                3.1769,
+                                3.18545,
+                                3.19509
+                              ],
+                              "min_calibers": 3.13557,
+                              "min_at_alpha_deg": 0
+                            }
+                          },
+                          {
+                            "source": "cg_burnout",
+                            "pointer": "/vehicle/mass/cg_burnout",
+                            "cg": 165,
+                            "barrowman_calibers": 3.58202,
+                            "barrowman_percent": 28.6561,
+                            "extended_calibers": [
+                              3.49624,
+                              3.50667,
+                              3.51559,
+                              3.52436,
+                              3.53555
+                            ],
+                            "extended_percent": [
+                              27.9699,
+                              28.0534,
+                              28.1247,
+                              28.1949,
+                              28.2844
+                            ],
+                            "extended_min_calibers": 3.49624,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 3.53555,
+                            "extended_max_at_mach": 0.5,
+                            "min_calibers": 3.49624,
+                            "min_percent": 27.9699,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                3.55224,
+                                3.56039,
+                                3.58237,
+                                3.59357,
+                                3.60212,
+                                3.61176
+                              ],
+                              "min_calibers": 3.55224,
+                              "min_at_alpha_deg": 0
+                            }
+                          }
+                        ],
+                        "gust": {
+                          "wind_speed": 3,
+                          "gust_speed": 3,
+                          "limit_deg": 5,
+                          "min_rail_exit_speed": 34.2902,
+                          "rail_exit_speed": 15,
+                          "angle_deg": 11.3099,
+                          "over_limit": true
+                        },
+                        "damping": {
+                          "speed": 15,
+                          "speed_source": "launch.rail_exit_speed",
+                          "guarded_speed": 15,
+                          "mach": 0.0440795,
+                          "density": 1.225,
+                          "cg": 175,
+                          "cn_alpha": 31.9148,
+                          "cm_alpha": -97.9117,
+                          "dynamic_pressure": 137.812,
+                          "corrective_moment_coefficient": 0.146503,
+                          "damping_moment_coefficient": 0.00121259,
+                          "terms": [
+                            {
+                              "name": "forebody",
+                              "cn_alpha": 2.00147,
+                              "cp": 32.62,
+                              "arm": -142.38,
+                              "corrective_moment": -0.0177664,
+                              "damping_moment": 0.000168638
+                            },
+                            {
+                              "name": "crossflow",
+                              "cn_alpha": 0.932079,
+                              "cp": 161.041,
+                              "arm": -13.9586,
+                              "corrective_moment": -0.000811137,
+                              "damping_moment": 7.5482e-07
+                            },
+                            {
+                              "name": "viscous_displacement",
+                              "cn_alpha": 0.37732,
+                              "cp": 150,
+                              "arm": -25,
+                              "corrective_moment": -0.000588099,
+                              "damping_moment": 9.80165e-07
+                            },
+                            {
+                              "name": "viscous_friction",
+                              "cn_alpha": 0.276469,
+                              "cp": 150,
+                              "arm": -25,
+                              "corrective_moment": -0.00043091,
+                              "damping_moment": 7.18184e-07
+                            },
+                            {
+                              "name": "fin_sets[0]",
+                              "cn_alpha": 22.9616,
+                              "cp": 269.375,
+                              "arm": 94.375,
+                              "corrective_moment": 0.135102,
+                              "damping_moment": 0.000850014
+                            },
+                            {
+                              "name": "carry_over[0]",
+                              "cn_alpha": 5.36588,
+                              "cp": 267.66,
+                              "arm": 92.6597,
+                              "corrective_moment": 0.0309979,
+                              "damping_moment": 0.000191484
+                            }
+                          ],
+                          "pitch_inertia": 0.0004,
+                          "natural_frequency_rad_s": 19.1379,
+                          "natural_frequency_hz": 3.04588,
+                          "damping_ratio": 0.079201,
+                          "wavelength_of_yaw": 4924.68,
+                          "note": "single-plane analysis (pitch rotation about the CG only): it underestimates the damping, because the vehicle is also free to move laterally, which raises the natural frequency and the damping (paper section 4, its Ref. 8)"
+                        }
+                      },
                       "warnings": [
                         {
                           "code": "FIN_MODEL_GENERAL",
@@ -667,6 +908,34 @@ paths:
                           "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
                           "pointer": "/vehicle",
                           "source": "ESDU 89008"
+                        },
+                        {
+                          "code": "GUST_ANGLE_HIGH",
+                          "severity": "warning",
+                          "message": "a gust of 3 m/s at the rail-exit speed of 15 m/s gives an angle of attack of 11.3 deg (equ. 3.2), over 5 deg: Barrowman's small-angle assumption fails and the launcher is too short; the rail-exit speed must be at least 34.3 m/s",
+                          "pointer": "/launch/rail_exit_speed",
+                          "source": "equ. 3.2",
+                          "alpha_deg": 11.3099
+                        },
+                        {
+                          "code": "GUST_ANGLE_OUTSIDE_SWEEP",
+                          "severity": "warning",
+                          "message": "the gust angle at rail exit is 11.3 deg but the angle-of-attack sweep stops at 10 deg: the margin at the gust angle is not known (extend conditions.alpha_deg)",
+                          "pointer": "/conditions/alpha_deg",
+                          "alpha_deg": 11.3099
+                        },
+                        {
+                          "code": "MARGIN_WEATHERCOCK",
+                          "severity": "info",
+                          "message": "the launch static margin is 3.17 calibres (Barrowman) with the CG at 175 mm (vehicle.mass.cg), over 3: so stable a vehicle weathercocks, turning into the wind as it leaves the rail",
+                          "pointer": "/vehicle/mass/cg"
+                        },
+                        {
+                          "code": "DAMPING_SINGLE_PLANE",
+                          "severity": "info",
+                          "message": "damping ratio 0.0792, natural frequency 3.05 Hz at 15 m/s: this single-plane analysis (pitch rotation only) underestimates the damping, because the vehicle is also free to move laterally, which raises the frequency and the damping (paper section 4, its Ref. 8)",
+                          "pointer": "/vehicle/mass/pitch_inertia",
+                          "mach": 0.0440795
                         }
                       ]
                     }
@@ -849,6 +1118,515 @@ paths:
           $ref: '#/components/responses/BadTransferEncoding'
         '413':
           $ref: '#/components/responses/ContentTooLarge'
+  /v1/check:
+    post:
+      operationId: check
+      tags: [analysis]
+      summary: The stability verdict of a vehicle
+      description: |
+        Runs every method on the request and applies the stability verdict
+        rules (docs/warnings.md): static margins over the Mach envelope from
+        both methods and against angle of attack at every CG given, the
+        paper's suggested margins for the flight profile, the gust angle at
+        rail exit, damping. The reply is the verdict document `aerod check
+        --format json` gives for each file. Invalid requests get the same 400
+        errors as /v1/analyze.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: ./schemas/request.json
+            examples:
+              hybrid_burn:
+                summary: A hybrid whose CG moves aft over the burn (tests/data/hybrid_burn.json)
+                value:
+                  {
+                    "vehicle": {
+                      "name": "Hybrid, windy day: CG moves aft over the burn, still 2 calibres",
+                      "units": "mm",
+                      "nose": {
+                        "shape": "tangent_ogive",
+                        "length": 270,
+                        "diameter": 54
+                      },
+                      "body": [
+                        {
+                          "type": "tube",
+                          "length": 700,
+                          "diameter": 54
+                        }
+                      ],
+                      "fin_sets": [
+                        {
+                          "count": 4,
+                          "root_chord": 120,
+                          "tip_chord": 50,
+                          "span": 60,
+                          "sweep_length": 60,
+                          "thickness": 3,
+                          "position": 850,
+                          "cross_section": "rounded"
+                        }
+                      ],
+                      "mass": {
+                        "cg": 640,
+                        "mass": 1.6,
+                        "pitch_inertia": 0.19
+                      }
+                    },
+                    "conditions": {
+                      "mach": {
+                        "from": 0.1,
+                        "to": 0.7,
+                        "step": 0.1
+                      },
+                      "alpha_deg": [
+                        0,
+                        2,
+                        4,
+                        6,
+                        8,
+                        10
+                      ],
+                      "altitude": 300
+                    },
+                    "launch": {
+                      "wind_speed": 5.0,
+                      "gust_speed": 6.0,
+                      "rail_exit_speed": 75.0
+                    },
+                    "flight": {
+                      "profile": "windy",
+                      "stage": 1,
+                      "peak_mach": 0.7,
+                      "peak_altitude": 1500,
+                      "cg_positions": [
+                        640,
+                        650,
+                        660
+                      ]
+                    }
+                  }
+      responses:
+        '200':
+          description: The verdict (pass, warn or fail) with every reason.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+            Vary:
+              $ref: '#/components/headers/Vary'
+            Access-Control-Allow-Origin:
+              $ref: '#/components/headers/Access-Control-Allow-Origin'
+          content:
+            application/json:
+              schema:
+                $ref: ./schemas/check-response.json
+              examples:
+                hybrid_burn:
+                  summary: The reply for tests/data/hybrid_burn.json
+                  value:
+                    {
+                      "verdict": "pass",
+                      "units": "mm",
+                      "vehicle": {
+                        "name": "Hybrid, windy day: CG moves aft over the burn, still 2 calibres",
+                        "length": 970,
+                        "reference_diameter": 54,
+                        "length_calibers": 17.963
+                      },
+                      "stability": {
+                        "verdict": "pass",
+                        "min_static_margin_calibers": 2.15196,
+                        "min_static_margin_percent": 11.98,
+                        "at_mach": 0.1,
+                        "method": "extended",
+                        "at_cg": "cg_positions[2]",
+                        "cg": 660,
+                        "reasons": [],
+                        "thresholds": {
+                          "min_margin_calibers": 1,
+                          "recommended_margin_calibers": 1.5,
+                          "weathercock_calibers": 3,
+                          "slender_calibers": 20,
+                          "gust_limit_deg": 5,
+                          "windy_wind_speed": 3.4,
+                          "jetstream_altitude": 9000,
+                          "transonic_mach": [
+                            0.8,
+                            1.2
+                          ],
+                          "transonic_loss_warning_calibers": 0.5,
+                          "fin_aspect_ratio": [
+                            1,
+                            4
+                          ],
+                          "fin_thickness_ratio": 0.1,
+                          "boattail_separation_deg": 10
+                        },
+                        "recommendation": {
+                          "stage": 1,
+                          "declared_profile": "windy",
+                          "profiles": [
+                            {
+                              "profile": "calm",
+                              "from": "baseline",
+                              "suggested_margin_calibers": [
+                                1,
+                                1.5
+                              ]
+                            },
+                            {
+                              "profile": "windy",
+                              "from": "flight.profile",
+                              "suggested_margin_calibers": [
+                                1.5,
+                                2
+                              ]
+                            }
+                          ],
+                          "governing_profile": "windy",
+                          "table_margin_calibers": [
+                            1.5,
+                            2
+                          ],
+                          "length_calibers": 17.963,
+                          "slender": false,
+                          "slender_addition_calibers": 0,
+                          "recommended_margin_calibers": 1.5,
+                          "suggested_range_calibers": [
+                            1.5,
+                            2
+                          ],
+                          "overridden": false
+                        },
+                        "envelope": {
+                          "peak_mach": 0.7,
+                          "mach_points": 7,
+                          "max_mach_analysed": 0.7
+                        },
+                        "margins": [
+                          {
+                            "source": "cg",
+                            "pointer": "/vehicle/mass/cg",
+                            "cg": 640,
+                            "barrowman_calibers": 2.65804,
+                            "barrowman_percent": 14.7973,
+                            "extended_calibers": [
+                              2.52234,
+                              2.54155,
+                              2.55315,
+                              2.56101,
+                              2.57079,
+                              2.5792,
+                              2.59824
+                            ],
+                            "extended_percent": [
+                              14.0419,
+                              14.1488,
+                              14.2134,
+                              14.2572,
+                              14.3116,
+                              14.3584,
+                              14.4644
+                            ],
+                            "extended_min_calibers": 2.52234,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 2.59824,
+                            "extended_max_at_mach": 0.7,
+                            "min_calibers": 2.52234,
+                            "min_percent": 14.0419,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                2.65063,
+                                2.65841,
+                                2.69963,
+                                2.70594,
+                                2.70513,
+                                2.71185
+                              ],
+                              "min_calibers": 2.65063,
+                              "min_at_alpha_deg": 0
+                            },
+                            "gust_margin_calibers": 2.70144
+                          },
+                          {
+                            "source": "cg_positions[0]",
+                            "pointer": "/flight/cg_positions/0",
+                            "cg": 640,
+                            "barrowman_calibers": 2.65804,
+                            "barrowman_percent": 14.7973,
+                            "extended_calibers": [
+                              2.52234,
+                              2.54155,
+                              2.55315,
+                              2.56101,
+                              2.57079,
+                              2.5792,
+                              2.59824
+                            ],
+                            "extended_percent": [
+                              14.0419,
+                              14.1488,
+                              14.2134,
+                              14.2572,
+                              14.3116,
+                              14.3584,
+                              14.4644
+                            ],
+                            "extended_min_calibers": 2.52234,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 2.59824,
+                            "extended_max_at_mach": 0.7,
+                            "min_calibers": 2.52234,
+                            "min_percent": 14.0419,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                2.65063,
+                                2.65841,
+                                2.69963,
+                                2.70594,
+                                2.70513,
+                                2.71185
+                              ],
+                              "min_calibers": 2.65063,
+                              "min_at_alpha_deg": 0
+                            },
+                            "gust_margin_calibers": 2.70144
+                          },
+                          {
+                            "source": "cg_positions[1]",
+                            "pointer": "/flight/cg_positions/1",
+                            "cg": 650,
+                            "barrowman_calibers": 2.47285,
+                            "barrowman_percent": 13.7664,
+                            "extended_calibers": [
+                              2.33715,
+                              2.35636,
+                              2.36796,
+                              2.37583,
+                              2.38561,
+                              2.39401,
+                              2.41305
+                            ],
+                            "extended_percent": [
+                              13.0109,
+                              13.1179,
+                              13.1825,
+                              13.2263,
+                              13.2807,
+                              13.3275,
+                              13.4335
+                            ],
+                            "extended_min_calibers": 2.33715,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 2.41305,
+                            "extended_max_at_mach": 0.7,
+                            "min_calibers": 2.33715,
+                            "min_percent": 13.0109,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                2.46544,
+                                2.47323,
+                                2.51445,
+                                2.52075,
+                                2.51994,
+                                2.52667
+                              ],
+                              "min_calibers": 2.46544,
+                              "min_at_alpha_deg": 0
+                            },
+                            "gust_margin_calibers": 2.51626
+                          },
+                          {
+                            "source": "cg_positions[2]",
+                            "pointer": "/flight/cg_positions/2",
+                            "cg": 660,
+                            "barrowman_calibers": 2.28767,
+                            "barrowman_percent": 12.7355,
+                            "extended_calibers": [
+                              2.15196,
+                              2.17118,
+                              2.18278,
+                              2.19064,
+                              2.20042,
+                              2.20883,
+                              2.22787
+                            ],
+                            "extended_percent": [
+                              11.98,
+                              12.087,
+                              12.1515,
+                              12.1953,
+                              12.2498,
+                              12.2966,
+                              12.4026
+                            ],
+                            "extended_min_calibers": 2.15196,
+                            "extended_min_at_mach": 0.1,
+                            "extended_max_calibers": 2.22787,
+                            "extended_max_at_mach": 0.7,
+                            "min_calibers": 2.15196,
+                            "min_percent": 11.98,
+                            "min_at_mach": 0.1,
+                            "min_method": "extended",
+                            "alpha": {
+                              "mach": 0.3,
+                              "static_margin_calibers": [
+                                2.28026,
+                                2.28804,
+                                2.32926,
+                                2.33557,
+                                2.33476,
+                                2.34148
+                              ],
+                              "min_calibers": 2.28026,
+                              "min_at_alpha_deg": 0
+                            },
+                            "gust_margin_calibers": 2.33107
+                          }
+                        ],
+                        "gust": {
+                          "wind_speed": 5,
+                          "gust_speed": 6,
+                          "limit_deg": 5,
+                          "min_rail_exit_speed": 68.5803,
+                          "rail_exit_speed": 75,
+                          "angle_deg": 4.57392,
+                          "over_limit": false,
+                          "margin_calibers": 2.33107,
+                          "margin_cg": "cg_positions[2]"
+                        },
+                        "damping": {
+                          "speed": 75,
+                          "speed_source": "launch.rail_exit_speed",
+                          "guarded_speed": 75,
+                          "mach": 0.221147,
+                          "density": 1.19011,
+                          "cg": 640,
+                          "cn_alpha": 19.0134,
+                          "cm_alpha": -48.3719,
+                          "dynamic_pressure": 3347.17,
+                          "corrective_moment_coefficient": 20.0236,
+                          "damping_moment_coefficient": 0.159527,
+                          "terms": [
+                            {
+                              "name": "forebody",
+                              "cn_alpha": 2.00737,
+                              "cp": 125.82,
+                              "arm": -514.18,
+                              "corrective_moment": -7.91223,
+                              "damping_moment": 0.0542441
+                            },
+                            {
+                              "name": "crossflow",
+                              "cn_alpha": 1.35363,
+                              "cp": 527.525,
+                              "arm": -112.475,
+                              "corrective_moment": -1.16711,
+                              "damping_moment": 0.00175029
+                            },
+                            {
+                              "name": "viscous_displacement",
+                              "cn_alpha": 0.323387,
+                              "cp": 485,
+                              "arm": -155,
+                              "corrective_moment": -0.384246,
+                              "damping_moment": 0.000794109
+                            },
+                            {
+                              "name": "viscous_friction",
+                              "cn_alpha": 0.238211,
+                              "cp": 485,
+                              "arm": -155,
+                              "corrective_moment": -0.283041,
+                              "damping_moment": 0.000584952
+                            },
+                            {
+                              "name": "fin_sets[0]",
+                              "cn_alpha": 11.0715,
+                              "cp": 898.333,
+                              "arm": 258.333,
+                              "corrective_moment": 21.9251,
+                              "damping_moment": 0.0755198
+                            },
+                            {
+                              "name": "carry_over[0]",
+                              "cn_alpha": 4.01934,
+                              "cp": 894.618,
+                              "arm": 254.618,
+                              "corrective_moment": 7.84513,
+                              "damping_moment": 0.0266335
+                            }
+                          ],
+                          "pitch_inertia": 0.19,
+                          "natural_frequency_rad_s": 10.2658,
+                          "natural_frequency_hz": 1.63386,
+                          "damping_ratio": 0.0408936,
+                          "wavelength_of_yaw": 45903.6,
+                          "note": "single-plane analysis (pitch rotation about the CG only): it underestimates the damping, because the vehicle is also free to move laterally, which raises the natural frequency and the damping (paper section 4, its Ref. 8)"
+                        }
+                      },
+                      "warnings": [
+                        {
+                          "code": "FIN_MODEL_GENERAL",
+                          "severity": "info",
+                          "message": "fin set 0 (aspect ratio 1.41, taper 0.417) is not the Aspire planform (2.029, 0.327): the general fin model is used",
+                          "pointer": "/vehicle/fin_sets/0"
+                        },
+                        {
+                          "code": "VISCOUS_TERMS_TURBULENT",
+                          "severity": "info",
+                          "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
+                          "pointer": "/vehicle",
+                          "source": "ESDU 89008"
+                        },
+                        {
+                          "code": "CG_MOVES_AFT",
+                          "severity": "info",
+                          "message": "the CG moves aft by 20 mm over the burn, to the CG at 660 mm (flight.cg_positions[2]): the static margin falls from 2.52 calibres at launch to 2.15 at Mach 0.1 (extended method)",
+                          "pointer": "/flight/cg_positions/2",
+                          "mach": 0.1
+                        },
+                        {
+                          "code": "DAMPING_SINGLE_PLANE",
+                          "severity": "info",
+                          "message": "damping ratio 0.0409, natural frequency 1.63 Hz at 75 m/s: this single-plane analysis (pitch rotation only) underestimates the damping, because the vehicle is also free to move laterally, which raises the frequency and the damping (paper section 4, its Ref. 8)",
+                          "pointer": "/vehicle/mass/pitch_inertia",
+                          "mach": 0.221147
+                        }
+                      ]
+                    }
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowed'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    options:
+      operationId: checkPreflight
+      tags: [cors]
+      summary: CORS preflight for /v1/check
+      responses:
+        '204':
+          $ref: '#/components/responses/PreflightPost'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
   /healthz:
     get:
       operationId: health
@@ -1001,7 +1779,7 @@ paths:
         description: The schema's file name in schemas/, without `.json`.
         schema:
           type: string
-          enum: [analyze-response, error, geometry, health, request, validate-response, vehicle, version, warning]
+          enum: [analyze-response, check-report, check-response, error, geometry, health, request, stability, validate-response, vehicle, version, warning]
         example: request
     get:
       operationId: schema

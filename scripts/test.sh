@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds the release and the sanitizer builds, and
-# runs every test in both. This is the README's test command and what CI runs.
+# Installs what is missing, builds the release and the sanitizer builds, runs
+# every test in both, then checks the example vehicles' stability verdicts.
+# This is the README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,3 +13,6 @@ for preset in release asan; do
   cmake --build --preset "$preset"
   ctest --preset "$preset"
 done
+
+echo "== aerod check on the example vehicles ==" >&2
+build/release/server/aerod check tests/data/*.json

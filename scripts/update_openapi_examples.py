@@ -13,12 +13,18 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SPEC = ROOT / "openapi.yaml"
 MARK = re.compile(r"^(\s*)summary: The reply for tests/data/(\S+\.json)")
-ROUTE = re.compile(r"^  /v1/(analyze|validate):")
+ROUTE = re.compile(r"^  /v1/(analyze|validate|check):")
 
 
 def reply(aerod, route, name):
-    p = subprocess.run([aerod, route, str(ROOT / "tests/data" / name)], capture_output=True,
-                       check=True)
+    path = str(ROOT / "tests/data" / name)
+    if route == "check":
+        # POST /v1/check answers with one vehicle's entry of the CLI report
+        p = subprocess.run([aerod, "check", "--format", "json", path], capture_output=True)
+        doc = json.loads(p.stdout)["vehicles"][0]
+        doc.pop("file")
+        return doc
+    p = subprocess.run([aerod, route, path], capture_output=True, check=True)
     return json.loads(p.stdout)
 
 

@@ -27,7 +27,10 @@ static double diederich(double mach, double ar, double cos_mid)
  * wing's 1 - 1/(2 beta AR) for a trapezoid). tip_loss = C_T^2 / (4A). */
 static double linear_theory(double beta, double tip_loss)
 {
-    return 4.0 / beta * (1.0 - tip_loss / beta);
+    /* Where the tip cones overlap (beta AR < 1 for a rectangle) the formula
+     * overcounts; the loss cannot exceed half the lift, which the whole wing
+     * inside the cones would lose. */
+    return 4.0 / beta * (1.0 - fmin(tip_loss / beta, 0.5));
 }
 
 /* Start of linear theory: the leading edge comfortably supersonic

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include <sys/socket.h>
 #include <unistd.h>
 #include <microhttpd.h>
 #include "http_config.h"
@@ -124,9 +125,12 @@ int aerod_serve_main(int argc, char **argv)
     while (sigwait(&stop, &sig) != 0)
         ;
     atomic_store(&srv.stopping, true);
+    /* With a thread pool the quiesced socket must stay open until
+     * MHD_stop_daemon (the MHD manual); shutting it down now makes the
+     * kernel refuse new connections meanwhile. */
     MHD_socket listener = MHD_quiesce_daemon(d);
     if (listener != MHD_INVALID_SOCKET)
-        close(listener);
+        shutdown(listener, SHUT_RDWR);
     if (!cfg.quiet)
         aerod_http_log_line("aerod: %s: draining %zu requests",
                             sig == SIGINT ? "SIGINT" : "SIGTERM", atomic_load(&srv.in_flight));
@@ -134,6 +138,8 @@ int aerod_serve_main(int argc, char **argv)
     if (left > 0)
         aerod_http_log_line("aerod: stopping with %zu requests unfinished", left);
     MHD_stop_daemon(d);
+    if (listener != MHD_INVALID_SOCKET)
+        close(listener);
     if (!cfg.quiet)
         aerod_http_log_line("aerod: stopped");
     return 0;

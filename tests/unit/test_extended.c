@@ -313,6 +313,27 @@ static void general_model_against_aspire(void **state)
     assert_true(peak > aero_general_fin_cna(1.7, e->aspect_ratio, e->cos_mid, e->tan_le, e->tip_loss));
 }
 
+/* A low aspect-ratio rectangular fin set (C_R = C_T = 0.15, s = 0.04: AR
+ * 0.53) keeps a positive fin slope through the transonic zone and above:
+ * the tip-cone loss is capped where the cones overlap. */
+static void low_aspect_ratio_fins_stay_positive(void **state)
+{
+    (void)state;
+    aero_vehicle v = alpha3();
+    v.nose = (aero_nose){AERO_NOSE_TANGENT_OGIVE, false, 0.0, 0.27, 0.054};
+    v.body[0] = (aero_body){AERO_BODY_TUBE, 0.70, 0.054, 0.054};
+    v.fin_sets[0] = (aero_fin_set){4, 0.15, 0.15, 0.04, AERO_SWEEP_LENGTH, 0.0, true, 0.003,
+                                   AERO_FIN_SQUARE, 0.82};
+    v.mass.cg = 0.6;
+    v.mass.cg_burnout = 0.55;
+    fixture f;
+    setup_vehicle(&f, v);
+    for (double m = 0.0; m <= 6.0; m += 0.05) {
+        aero_extended_point p = at(&f, m);
+        assert_true(part(&p, AERO_EXT_FIN_SET).cn_alpha > 0.0);
+    }
+}
+
 /* At Mach 0 the general model is Barrowman's 3.8 exactly (Diederich's
  * formula reduces to it). */
 static void general_model_is_barrowman_at_mach_0(void **state)
@@ -375,6 +396,7 @@ int main(void)
         cmocka_unit_test(scale_invariance),
         cmocka_unit_test(general_model_against_aspire),
         cmocka_unit_test(general_model_is_barrowman_at_mach_0),
+        cmocka_unit_test(low_aspect_ratio_fins_stay_positive),
         cmocka_unit_test(boattail_by_hand),
         cmocka_unit_test(applicability_notes),
     };
