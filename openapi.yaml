@@ -647,6 +647,112 @@ paths:
                           ]
                         }
                       },
+                      "drag": {
+                        "power": "off",
+                        "mach": [
+                          0.1,
+                          0.2,
+                          0.3,
+                          0.4,
+                          0.5
+                        ],
+                        "cd": [
+                          0.879171,
+                          0.885744,
+                          0.897776,
+                          0.917178,
+                          0.947401
+                        ],
+                        "components": [
+                          {
+                            "name": "skin_friction",
+                            "cd": [
+                              0.501106,
+                              0.498419,
+                              0.494005,
+                              0.487955,
+                              0.48039
+                            ]
+                          },
+                          {
+                            "name": "form",
+                            "cd": [
+                              0.0467325,
+                              0.0553941,
+                              0.0707468,
+                              0.0944353,
+                              0.129475
+                            ]
+                          },
+                          {
+                            "name": "base",
+                            "cd": [
+                              0.251408,
+                              0.251408,
+                              0.251408,
+                              0.251408,
+                              0.251408
+                            ]
+                          },
+                          {
+                            "name": "wave",
+                            "cd": [
+                              0,
+                              0,
+                              0,
+                              0,
+                              0
+                            ]
+                          },
+                          {
+                            "name": "excrescence",
+                            "cd": [
+                              0.0799247,
+                              0.0805222,
+                              0.081616,
+                              0.0833798,
+                              0.0861273
+                            ]
+                          }
+                        ],
+                        "generic": {
+                          "power_off": [
+                            0.533,
+                            0.518,
+                            0.5105,
+                            0.503,
+                            0.4995
+                          ],
+                          "power_on": [
+                            0.467,
+                            0.458,
+                            0.451,
+                            0.444,
+                            0.4395
+                          ]
+                        },
+                        "reynolds": [
+                          698890,
+                          1397780.0,
+                          2096670.0,
+                          2795560.0,
+                          3494450.0
+                        ],
+                        "transition_x": [
+                          300,
+                          214.626,
+                          143.084,
+                          107.313,
+                          85.8504
+                        ],
+                        "excrescence_fraction": [
+                          0.1,
+                          0.1,
+                          0.1,
+                          0.1,
+                          0.1
+                        ]
+                      },
                       "stability": {
                         "verdict": "warn",
                         "min_static_margin_calibers": 3.07957,
@@ -908,6 +1014,20 @@ paths:
                           "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
                           "pointer": "/vehicle",
                           "source": "ESDU 89008"
+                        },
+                        {
+                          "code": "NOSE_WAVE_DRAG_EQUIVALENT_CONE",
+                          "severity": "info",
+                          "message": "the nose's supersonic wave drag is that of its equivalent cone (half-angle 9.73 deg, Niskanen eq. 3.80): an upper estimate for ogive and Haack shapes",
+                          "pointer": "/vehicle/nose",
+                          "source": "Niskanen eq. 3.80"
+                        },
+                        {
+                          "code": "DRAG_FLIGHT_AVERAGE",
+                          "severity": "info",
+                          "message": "flown drag has averaged about 0.5 subsonic and 0.6 supersonic, more than build-ups predict (paper section 6, 'the missing drag conundrum'): calibrate with flight data (conditions.drag_calibration)",
+                          "pointer": "/vehicle",
+                          "source": "paper section 6"
                         },
                         {
                           "code": "GUST_ANGLE_HIGH",

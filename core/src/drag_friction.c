@@ -42,9 +42,14 @@ static double smooth_compressibility(double m)
     return sub + (sup - sub) * t;
 }
 
+/* Below the critical Reynolds number 51 (eps/L)^-1.039 the roughness lies
+ * inside the viscous sublayer and the surface is hydraulically smooth
+ * (Niskanen eq. 3.82). */
 double aero_cf(double re, double re_tr, double relative_roughness, double mach)
 {
     double smooth = aero_cf_transitional(re, re_tr) * smooth_compressibility(mach);
+    if (!(relative_roughness > 0.0) || re <= 51.0 * pow(relative_roughness, -1.039))
+        return smooth;
     double rough = aero_cf_rough(relative_roughness) / (1.0 + 0.18 * mach * mach);
     return fmax(smooth, rough);
 }

@@ -26,6 +26,9 @@ const char *aero_note_code_name(aero_note_code c)
         [AERO_NOTE_TRANSONIC_CP] = "TRANSONIC_CP_NOT_MODELLED",
         [AERO_NOTE_VISCOUS_TURBULENT] = "VISCOUS_TERMS_TURBULENT",
         [AERO_NOTE_ALPHA_RANGE] = "ALPHA_OUT_OF_RANGE",
+        [AERO_NOTE_FIN_THICKNESS_MISSING] = "FIN_THICKNESS_MISSING",
+        [AERO_NOTE_NOSE_WAVE_DRAG_CONE] = "NOSE_WAVE_DRAG_EQUIVALENT_CONE",
+        [AERO_NOTE_DRAG_FLIGHT_AVERAGE] = "DRAG_FLIGHT_AVERAGE",
     };
     return (c >= 0 && c < AERO_NOTE_COUNT && NAMES[c]) ? NAMES[c] : "UNKNOWN";
 }
@@ -44,7 +47,7 @@ static double excess(double v, double lo, double hi)
 void aero_notes_add(aero_notes *sink, const aero_note *note)
 {
     if (!sink || !note)
-        return;
+        return;   /* a caller that wants no notes passes no sink */
     for (size_t i = 0; i < sink->n; ++i) {
         aero_note *o = &sink->notes[i];
         if (o->code == note->code && o->part == note->part && o->index == note->index &&

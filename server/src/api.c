@@ -4,9 +4,11 @@
 #include <string.h>
 
 #include "aero/aero.h"
+#include "aero/drag.h"
 #include "aero/extended.h"
 #include "aero/stability.h"
 #include "json_in.h"
+#include "json_drag.h"
 #include "json_ext.h"
 #include "json_out.h"
 #include "json_stability.h"
@@ -46,6 +48,9 @@ typedef struct {
     aero_extended_point *mach;
     aero_extended_alpha_point *alpha;
     aero_stability_result stab;
+    aero_drag_setup ds;
+    aero_drag_point *drag;      /* aligned with the Mach sweep */
+    double drag_factor;         /* the calibration, 1 without one */
 } analysis;
 
 static int degenerate(aerod_outbuf *out)
@@ -55,6 +60,22 @@ static int degenerate(aerod_outbuf *out)
                      "the vehicle's total normal-force slope is not positive: it has no "
                      "centre of pressure (add or enlarge fins)");
     return reply_errors(out, &errs, 400);
+}
+
+/* The drag build-up at every Mach, and its calibration. */
+static int run_drag(const aerod_request *req, analysis *a, aerod_outbuf *out)
+{
+    if (aero_drag_prepare(&req->vehicle, &a->g, &req->drag, &a->ds, &a->notes) != AERO_OK)
+        return internal_error(out, "the drag build-up could not be prepared");
+    aero_status st = AERO_OK;
+    for (size_t i = 0; st == AERO_OK && i < req->n_mach; ++i)
+        st = aero_drag_at_mach(&a->ds, &a->s.air, req->mach[i], &a->drag[i]);
+    a->drag_factor = req->has_calibration && req->calibration_factor > 0.0
+                         ? req->calibration_factor : 1.0;
+    if (st == AERO_OK && req->has_calibration && req->calibration_cd > 0.0)
+        st = aero_drag_calibration(&a->ds, &a->s.air, req->calibration_mach, req->calibration_cd,
+                                   &a->drag_factor);
+    return st == AERO_OK ? 0 : internal_error(out, "the drag build-up failed on a validated vehicle");
 }
 
 /* Runs the methods; returns 0 or the HTTP status of a failure. */
@@ -86,7 +107,7 @@ static int run_methods(aerod_route route, const aerod_request *req, analysis *a,
                                req->n_alpha};
     if (aero_stability_analyze(&si, &req->flight, &req->limits, &a->stab) != AERO_OK)
         return internal_error(out, "the stability analysis failed on a validated vehicle");
-    return 0;
+    return route == AEROD_ROUTE_ANALYZE ? run_drag(req, a, out) : 0;
 }
 
 /* Everything after a valid parse: the core's results, written out. */
@@ -96,11 +117,13 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
     if (a) {
         a->mach = malloc((req->n_mach ? req->n_mach : 1) * sizeof a->mach[0]);
         a->alpha = malloc((req->n_alpha ? req->n_alpha : 1) * sizeof a->alpha[0]);
+        a->drag = malloc((req->n_mach ? req->n_mach : 1) * sizeof a->drag[0]);
     }
-    if (!a || !a->mach || !a->alpha) {
+    if (!a || !a->mach || !a->alpha || !a->drag) {
         if (a) {
             free(a->mach);
             free(a->alpha);
+            free(a->drag);
         }
         free(a);
         return internal_error(out, "out of memory");
@@ -124,6 +147,7 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
                                      req->n_alpha);
                 /* Like the margins, the block needs a CG; without one the
                  * NO_CG finding is among the warnings. */
+                aerod_write_drag(&w, req, a->drag, req->n_mach, a->drag_factor);
                 if (a->stab.has_margin)
                     aerod_write_stability(&w, &view);
                 aerod_write_all_warnings(&w, &view);
@@ -142,6 +166,7 @@ static int analyze(aerod_route route, const aerod_request *req, aerod_outbuf *ou
     }
     free(a->mach);
     free(a->alpha);
+    free(a->drag);
     free(a);
     return status;
 }
@@ -251,7 +276,7 @@ void aerod_api_version(aerod_outbuf *out)
     jw_object(&w);
     jw_kbool(&w, "barrowman", true);
     jw_kbool(&w, "extended", true);
-    jw_kbool(&w, "drag", false);
+    jw_kbool(&w, "drag", true);
     jw_kbool(&w, "stability", true);
     jw_object_end(&w);
     jw_object_end(&w);

@@ -8,6 +8,7 @@
 
 #include "aero/validate.h"
 #include "json_lex.h"
+#include "json_in_drag.h"
 #include "json_walk.h"
 #include "vehicle_errors.h"
 
@@ -199,7 +200,8 @@ static void rd_fins(walk *w, const cJSON *o, const aerod_unit *u, void *it) { re
 static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
 {
     static const char *const K[] = {"name", "units", "reference_diameter", "nose", "body",
-                                    "fin_sets", "mass", "surface"};
+                                    "fin_sets", "mass", "surface", "nozzle_exit_diameter",
+                                    "launch_lug", "rail_buttons"};
     static const char *const UNITS[] = {"m", "cm", "mm", "in", "ft"};
     const cJSON *f[N(K)];
     if (!walk_object(w, obj, K, N(K), f))
@@ -239,6 +241,18 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
     if (f[7]) {
         size_t saved = walk_push_key(w, "surface");
         read_surface(w, f[7], u, r);
+        walk_pop(w, saved);
+    }
+    r->drag.has_nozzle = length(w, f[8], "nozzle_exit_diameter", false, u,
+                                &r->drag.nozzle_exit_diameter);
+    if (f[9]) {
+        size_t saved = walk_push_key(w, "launch_lug");
+        aerod_read_launch_lug(w, f[9], u, &r->drag);
+        walk_pop(w, saved);
+    }
+    if (f[10]) {
+        size_t saved = walk_push_key(w, "rail_buttons");
+        aerod_read_rail_buttons(w, f[10], u, &r->drag);
         walk_pop(w, saved);
     }
 }
@@ -303,7 +317,8 @@ static size_t read_sweep(walk *w, const cJSON *item, const char *key, double lo,
 static void read_conditions(walk *w, const cJSON *obj, const aerod_api_limits *lim,
                             aerod_request *r)
 {
-    static const char *const K[] = {"mach", "alpha_deg", "altitude", "power", "alpha_mach"};
+    static const char *const K[] = {"mach", "alpha_deg", "altitude", "power", "alpha_mach",
+                                    "drag_calibration", "transition_reynolds"};
     static const char *const POWER[] = {"off", "on"};
     const cJSON *f[N(K)];
     if (!walk_object(w, obj, K, N(K), f))
@@ -322,6 +337,30 @@ static void read_conditions(walk *w, const cJSON *obj, const aerod_api_limits *l
         r->power = p ? AEROD_POWER_ON : AEROD_POWER_OFF;
     /* The angle-of-attack data of the paper are low subsonic: Mach <= 0.5. */
     walk_number(w, f[4], "alpha_mach", false, 0.0, 0.5, &r->alpha_mach);
+    if (f[5]) {
+        size_t saved = walk_push_key(w, "drag_calibration");
+        aerod_read_drag_calibration(w, f[5], r);
+        walk_pop(w, saved);
+    }
+    /* The paper: transition somewhere between Re 1e5 and 1e6; allow a decade more. */
+    walk_number(w, f[6], "transition_reynolds", false, 1e4, 1e7, &r->drag.transition_reynolds);
+}
+
+/* Drag inputs that depend on the vehicle: the nozzle fits in the base.
+ * Also copies the surface and the power state into the drag input. */
+static void drag_inputs(aerod_request *r, aerod_errors *errs)
+{
+    const aero_body *last = &r->vehicle.body[r->vehicle.n_body - 1];
+    if (r->drag.has_nozzle && !(r->drag.nozzle_exit_diameter > 0.0))
+        aerod_errors_add(errs, "out_of_range", NULL, "/vehicle/nozzle_exit_diameter",
+                         "must be greater than zero");
+    else if (r->drag.has_nozzle && r->drag.nozzle_exit_diameter > last->aft_diameter)
+        aerod_errors_add(errs, "out_of_range", NULL, "/vehicle/nozzle_exit_diameter",
+                         "must not exceed the aft diameter of the body (%g %s)",
+                         last->aft_diameter / r->unit->metres, r->unit->name);
+    /* Without a surface, a regular paint job (60 um), the commonest finish. */
+    r->drag.roughness = r->has_roughness ? r->roughness : 60e-6;
+    r->drag.power = r->power == AEROD_POWER_ON ? AERO_POWER_ON : AERO_POWER_OFF;
 }
 
 /* Without a sweep in the request: Mach 0.1 to 2.0 by 0.1 and 0 to 10 degrees
@@ -523,5 +562,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     aerod_vehicle_errors(req, errs);
     if (errs->total == 0)
         check_cg_positions(req, errs);
+    if (errs->total == 0)
+        drag_inputs(req, errs);
     return errs->total == 0;
 }

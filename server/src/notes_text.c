@@ -78,6 +78,20 @@ static void sentence(const aero_note *n, char *b, size_t cap)
                  "boundary layer: reasonable for supersonic flight and HPR vehicles, not for "
                  "small model rockets");
         break;
+    case AERO_NOTE_FIN_THICKNESS_MISSING:
+        snprintf(b, cap, "fin set %zu has no thickness: its drag has no thickness, leading-edge "
+                 "or wave terms (give thickness)", n->index);
+        break;
+    case AERO_NOTE_NOSE_WAVE_DRAG_CONE:
+        snprintf(b, cap, "the nose's supersonic wave drag is that of its equivalent cone "
+                 "(half-angle %.3g deg, %s): an upper estimate for ogive and Haack shapes",
+                 n->value, src);
+        break;
+    case AERO_NOTE_DRAG_FLIGHT_AVERAGE:
+        snprintf(b, cap, "flown drag has averaged about 0.5 subsonic and 0.6 supersonic, more than "
+                 "build-ups predict (%s, 'the missing drag conundrum'): calibrate with flight data "
+                 "(conditions.drag_calibration)", src);
+        break;
     default:
         snprintf(b, cap, "%s", aero_note_code_name(n->code));
         break;

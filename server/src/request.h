@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "aero/drag.h"
 #include "aero/stability.h"
 #include "aero/vehicle.h"
 #include "api.h"
@@ -29,6 +30,10 @@ typedef struct {
     double alpha_mach;          /* Mach of the angle-of-attack block, <= 0.5 */
     double altitude;            /* metres */
     aerod_power power;
+    aero_drag_input drag;       /* roughness, power, nozzle, excrescences: set from the above */
+    bool has_calibration;       /* conditions.drag_calibration */
+    double calibration_factor;  /* given, or 0 when a measured CD is given */
+    double calibration_mach, calibration_cd;
     bool has_wind_speed;
     double wind_speed;          /* m/s */
     bool has_rail_exit_speed;

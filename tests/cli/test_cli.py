@@ -60,6 +60,24 @@ check("alpha3 margin", close(b["static_margin_calibers"], 3.16535, 1e-5))
 check("alpha3 burnout margin", close(b["static_margin_burnout_calibers"], 3.58202, 1e-5))
 check("alpha3 three fins", doc["vehicle"]["fin_sets"][0]["aspect_ratio"] == 2.5)
 
+# Drag: the build-up's components add up to its total; power on below off.
+d = doc["drag"]
+total = [sum(c["cd"][i] for c in d["components"]) for i in range(len(d["mach"]))]
+check("drag components sum to cd", all(close(t, c, 1e-4) for t, c in zip(total, d["cd"])))
+check("drag generic curve at Mach 0.3", close(d["generic"]["power_off"][2], 0.5105, 1e-9),
+      d["generic"]["power_off"])
+on = json.loads((DATA / "alpha3.json").read_text())
+on["conditions"]["power"] = "on"
+rc, out_on, _ = run("analyze", "-", stdin=json.dumps(on).encode())
+d_on = json.loads(out_on)["drag"]
+check("drag power on below power off", all(a < b for a, b in zip(d_on["cd"], d["cd"])))
+cal = json.loads((DATA / "alpha3.json").read_text())
+cal["conditions"]["drag_calibration"] = {"mach": 0.3, "cd": 0.6}
+rc, out_cal, _ = run("analyze", "-", stdin=json.dumps(cal).encode())
+d_cal = json.loads(out_cal)["drag"]
+check("drag calibration hits the measured CD", close(d_cal["cd"][2], 0.6, 1e-5), d_cal["cd"])
+check("drag calibration reported", d_cal["calibration"]["source"] == "measured")
+
 # The same request on stdin gives the same bytes.
 rc2, out2, _ = run("analyze", "-", stdin=(DATA / "alpha3.json").read_bytes())
 check("stdin same reply", rc2 == 0 and out2 == out)

@@ -64,12 +64,14 @@ double aero_cf_laminar(double re);
 double aero_cf_turbulent(double re);
 double aero_cf_transitional(double re, double re_tr);
 double aero_cf_rough(double relative_roughness);
-/* The build-up's Cf: the larger of the smooth (transitional or turbulent) and
- * the roughness-limited value, corrected for compressibility at mach. */
+/* The build-up's Cf: the larger of the smooth (transitional or turbulent) and,
+ * above the critical Reynolds number of the roughness, the roughness-limited
+ * value, each corrected for compressibility at mach. */
 double aero_cf(double re, double re_tr, double relative_roughness, double mach);
 
-/* Prepares a validated vehicle with its geometry. Notes: separation over a
- * steep boat-tail, missing fin thicknesses, the nose wave-drag model. */
+/* Prepares a validated vehicle with its geometry. Notes (notes may be NULL):
+ * missing fin thicknesses, the nose wave-drag model, the paper's caution
+ * that flown drag runs higher. */
 aero_status aero_drag_prepare(const aero_vehicle *v, const aero_geometry *g,
                               const aero_drag_input *in, aero_drag_setup *s, aero_notes *notes);
 

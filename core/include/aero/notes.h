@@ -30,6 +30,9 @@ typedef enum {
     AERO_NOTE_TRANSONIC_CP,           /* CP movement in the transonic zone is not modelled */
     AERO_NOTE_VISCOUS_TURBULENT,      /* viscous terms assume a fully turbulent boundary layer */
     AERO_NOTE_ALPHA_RANGE,            /* an angle outside the data of a table */
+    AERO_NOTE_FIN_THICKNESS_MISSING,  /* drag: a fin set without thickness has no thickness terms */
+    AERO_NOTE_NOSE_WAVE_DRAG_CONE,    /* drag: a non-conical nose's wave drag from its equivalent cone */
+    AERO_NOTE_DRAG_FLIGHT_AVERAGE,    /* drag: the paper's caution that flown drag runs higher */
     AERO_NOTE_COUNT
 } aero_note_code;
 

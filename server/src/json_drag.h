@@ -1,0 +1,13 @@
+/* The drag results -> the reply's "drag" object. */
+#ifndef AEROD_JSON_DRAG_H
+#define AEROD_JSON_DRAG_H
+
+#include "aero/drag.h"
+#include "jw.h"
+#include "request.h"
+
+/* factor multiplies every component (1 without calibration). */
+void aerod_write_drag(jw *w, const aerod_request *req, const aero_drag_point *pts, size_t n,
+                      double factor);
+
+#endif
