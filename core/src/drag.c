@@ -9,12 +9,22 @@
 
 #define PI 3.14159265358979323846
 #define DEFAULT_TRANSITION_RE 1e6   /* the paper's drag assumptions: Re_x of about 10^6 */
-#define NOSE_SEGMENTS 2000
+#define NOSE_SEGMENTS 1000
 
-/* Lateral area of the nose profile as a chain of frustums: second order in
- * the segment length, and exact where the profile is straight. */
+/* Lateral area of the nose: closed form for the cone and the ogives (an arc
+ * of radius rho about its centre: 2 pi rho (L + yc (asin(u1/rho) - asin(u0/rho)))),
+ * otherwise a chain of frustums along the profile, second order in the
+ * segment length. */
 static double nose_wetted(const aero_nose *n)
 {
+    double L = n->length, R = 0.5 * n->diameter;
+    if (n->shape == AERO_NOSE_CONICAL)
+        return PI * R * hypot(L, R);
+    aero_arc a;
+    if (aero_nose_arc(n, &a)) {
+        double u0 = -a.xc / a.rho, u1 = (L - a.xc) / a.rho;
+        return 2.0 * PI * a.rho * (L + a.yc * (asin(fmin(u1, 1.0)) - asin(fmax(u0, -1.0))));
+    }
     double area = 0.0, x0 = 0.0, r0 = aero_nose_radius(n, 0.0);
     for (int i = 1; i <= NOSE_SEGMENTS; ++i) {
         double x1 = n->length * i / NOSE_SEGMENTS, r1 = aero_nose_radius(n, x1);

@@ -45,7 +45,7 @@ double aero_nose_effective_parameter(const aero_nose *nose)
 /* A circular-arc (ogive) profile: the circle of radius rho through the tip
  * (0, 0) and the base (L, R), centred below the chord. rho = (L^2 + R^2)/(2R)
  * is the tangent ogive; the secant ogive scales it by shape_parameter. */
-typedef struct { double xc, yc, rho; } arc;
+typedef aero_arc arc;
 
 static arc ogive_arc(const aero_nose *nose)
 {
@@ -76,6 +76,14 @@ static double haack_radius_theta(double R, double th, double C)
 static double haack_radius(double R, double xi, double C)
 {
     return haack_radius_theta(R, acos(1.0 - 2.0 * xi), C);
+}
+
+bool aero_nose_arc(const aero_nose *nose, aero_arc *out)
+{
+    if (nose->shape != AERO_NOSE_TANGENT_OGIVE && nose->shape != AERO_NOSE_SECANT_OGIVE)
+        return false;
+    *out = ogive_arc(nose);
+    return true;
 }
 
 double aero_nose_radius(const aero_nose *nose, double x)

@@ -90,6 +90,63 @@ void jw_string(jw *w, const char *s)
     quoted(w, s);
 }
 
+/* JW_DIGITS significant digits in plain decimal notation for 1e-4 <= |v| <
+ * 1e15, without printf: number formatting dominates the cost of a large
+ * reply (DESIGN.md). Returns the length, or 0 outside that range. */
+static size_t format_fixed(double v, char *buf)
+{
+    static const double P10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
+                                 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    double a = fabs(v);
+    if (!(a >= 1e-4 && a < 1e15))
+        return 0;
+    int e = (int)floor(log10(a));
+    /* m: the JW_DIGITS significant digits as an integer; a = m 10^(e + 1 - JW_DIGITS) */
+    int shift = JW_DIGITS - 1 - e;   /* decimals when >= 0 */
+    long long m = llround(shift >= 0 ? a * P10[shift] : a / P10[-shift]);
+    if (m >= (long long)P10[JW_DIGITS]) {   /* rounding carried into a new digit */
+        shift--;
+        m = llround(shift >= 0 ? a * P10[shift] : a / P10[-shift]);
+    }
+    char digits[24];
+    int nd = 0;
+    for (long long q = m; q > 0; q /= 10)
+        digits[nd++] = (char)('0' + q % 10);
+    for (int i = 0; i < nd / 2; ++i) {
+        char t = digits[i];
+        digits[i] = digits[nd - 1 - i];
+        digits[nd - 1 - i] = t;
+    }
+    size_t n = 0;
+    if (v < 0)
+        buf[n++] = '-';
+    if (shift <= 0) {   /* an integer: the digits, then zeros */
+        memcpy(buf + n, digits, (size_t)nd);
+        n += (size_t)nd;
+        for (int i = 0; i < -shift; ++i)
+            buf[n++] = '0';
+        return n;
+    }
+    int int_digits = nd - shift;   /* digits before the point; <= 0 means "0.00ddd" */
+    if (int_digits > 0) {
+        memcpy(buf + n, digits, (size_t)int_digits);
+        n += (size_t)int_digits;
+    } else {
+        buf[n++] = '0';
+    }
+    size_t point = n;
+    buf[n++] = '.';
+    for (int i = int_digits; i < 0; ++i)
+        buf[n++] = '0';
+    for (int i = int_digits > 0 ? int_digits : 0; i < nd; ++i)
+        buf[n++] = digits[i];
+    while (buf[n - 1] == '0')   /* no trailing zeros, and no bare point */
+        n--;
+    if (n - 1 == point)
+        n--;
+    return n;
+}
+
 void jw_number(jw *w, double v)
 {
     prefix(w);
@@ -98,11 +155,15 @@ void jw_number(jw *w, double v)
         put(w, "null", 4);
         return;
     }
-    if (v == 0.0)
-        v = 0.0;   /* no "-0" */
-    char buf[32];
-    int n = snprintf(buf, sizeof buf, "%.*g", JW_DIGITS, v);
-    put(w, buf, (size_t)n);
+    if (v == 0.0) {
+        put(w, "0", 1);   /* no "-0" */
+        return;
+    }
+    char buf[40];
+    size_t n = format_fixed(v, buf);
+    if (n == 0)
+        n = (size_t)snprintf(buf, sizeof buf, "%.*g", JW_DIGITS, v);
+    put(w, buf, n);
 }
 
 void jw_number_or_null(jw *w, double v)

@@ -76,10 +76,12 @@ static void friction_monotonic_in_roughness(void **state)
 }
 
 /* Wetted areas by hand. alpha3's three fins: 2 faces x 3 x (0.05 + 0.03) / 2
- * x 0.05 = 0.012 m^2. Its tube: pi 0.024 x 0.23 = 0.0173416 m^2; the tangent
- * ogive's lateral area by the frustum chain against the closed form of an
- * arc of revolution: 2 pi rho [L yc-part] = 2 pi rho (L + yc (asin(u1/rho) -
- * asin(u0/rho))) with the arc of nose.c. */
+ * x 0.05 = 0.012 m^2. Its tube: pi 0.024 x 0.23 = 0.0173416 m^2. The
+ * tangent ogive in closed form, an arc of revolution about its centre:
+ * 2 pi rho (L + yc (asin(u1/rho) - asin(u0/rho))), rho = (R^2 + L^2)/(2R),
+ * yc = R - rho, u0 = -L, u1 = 0. An elliptical nose goes through the frustum
+ * chain and is held to the half prolate spheroid's
+ * pi R^2 (1 + L/(R e) asin e), e = sqrt(1 - R^2/L^2). */
 static void wetted_areas(void **state)
 {
     (void)state;
@@ -89,8 +91,13 @@ static void wetted_areas(void **state)
     assert_rel(f.s.fins[0].wetted, 0.012, 1e-12);
     double L = 0.07, R = 0.012, rho = (R * R + L * L) / (2.0 * R), yc = R - rho;
     double exact = 2.0 * PI * rho * (L + yc * (asin(0.0) - asin(-L / rho)));
-    assert_rel(f.s.nose_wetted, exact, 1e-5);
+    assert_rel(f.s.nose_wetted, exact, 1e-9);
     assert_rel(f.s.body_wetted - f.s.nose_wetted, PI * 0.024 * 0.23, 1e-12);
+    aero_vehicle v = alpha3();
+    v.nose.shape = AERO_NOSE_ELLIPTICAL;
+    prepare(&f, v, in);
+    double e = sqrt(1.0 - R * R / (L * L));
+    assert_rel(f.s.nose_wetted, PI * R * R * (1.0 + L / (R * e) * asin(e)), 1e-4);
 }
 
 /* Base drag: 0.14 on the base area subsonic (the paper), 0.25/M supersonic.

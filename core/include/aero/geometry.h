@@ -53,6 +53,12 @@ typedef struct {
  * returns AERO_E_INVALID otherwise. */
 aero_status aero_geometry_compute(const aero_vehicle *v, aero_geometry *out);
 
+/* An ogive's profile: the circle of radius rho centred at (xc, yc). */
+typedef struct { double xc, yc, rho; } aero_arc;
+
+/* The arc of a tangent or secant ogive (true), or false for other shapes. */
+bool aero_nose_arc(const aero_nose *nose, aero_arc *out);
+
 /* Nose profile radius at x in [0, length] (clamped outside). */
 double aero_nose_radius(const aero_nose *nose, double x);
 
