@@ -7,7 +7,7 @@ set -euo pipefail
 
 runtime=(libmicrohttpd12 libcjson1 ca-certificates curl)   # curl: the image's HEALTHCHECK
 build=(build-essential cmake pkg-config git libmicrohttpd-dev libcjson-dev libcmocka-dev
-       python3 python3-jsonschema python3-yaml curl nodejs npm)
+       python3 python3-jsonschema python3-yaml curl)
 
 if [ "${1:-}" = runtime ]; then pkgs=("${runtime[@]}"); else pkgs=("${runtime[@]}" "${build[@]}"); fi
 
@@ -15,6 +15,12 @@ missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm (for the OpenAPI linter) from Debian unless a node with npm
+# is already installed another way (e.g. NodeSource's nodejs, which
+# conflicts with Debian's npm package).
+if [ "${1:-}" != runtime ] && ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
 [ ${#missing[@]} -eq 0 ] && exit 0
 
 sudo=""
