@@ -12,9 +12,8 @@
 
 #include "aero/stability.h"
 #include "check.h"
+#include "read_file.h"
 
-/* As `aerod analyze`: request files are small. */
-#define MAX_INPUT (16u << 20)
 #define MAX_OUTPUT (64u << 20)
 
 static void usage(FILE *f)
@@ -65,51 +64,6 @@ bool check_is_stability_code(const char *code)
     return false;
 }
 
-/* A whole file ("-" is stdin) into a malloc'd, NUL-terminated buffer. */
-static char *read_file(const char *path, size_t *len, char *why, size_t why_cap)
-{
-    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
-    if (!f) {
-        snprintf(why, why_cap, "%s", strerror(errno));
-        return NULL;
-    }
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-        if (n == cap - 1) {
-            if (cap >= MAX_INPUT) {
-                snprintf(why, why_cap, "larger than %u bytes", MAX_INPUT);
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *p = realloc(buf, cap * 2);
-            if (!p) {
-                free(buf);
-                buf = NULL;
-                snprintf(why, why_cap, "out of memory");
-                break;
-            }
-            buf = p;
-            cap *= 2;
-        }
-    }
-    if (buf && ferror(f)) {
-        snprintf(why, why_cap, "read error");
-        free(buf);
-        buf = NULL;
-    }
-    if (f != stdin)
-        fclose(f);
-    if (buf)
-        buf[n] = '\0';
-    *len = n;
-    return buf;
-}
 
 static double now_seconds(void)
 {
@@ -134,7 +88,7 @@ static check_verdict verdict_of(const cJSON *doc)
 static void check_one(check_item *it, const check_options *o)
 {
     double t0 = now_seconds();
-    it->text = read_file(it->path, &it->len, it->read_error, sizeof it->read_error);
+    it->text = aerod_read_file(it->path, &it->len, it->read_error, sizeof it->read_error);
     it->verdict = CHECK_ERROR;
     if (it->text) {
         aerod_outbuf out;

@@ -1,15 +1,13 @@
 /* aerod: `aerod analyze FILE`, `aerod check FILE...`, `aerod serve`. */
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api.h"
+#include "read_file.h"
 #include "check.h"
 #include "serve.h"
 
-/* Request files are small; this caps a mistaken `aerod analyze /dev/zero`. */
-#define MAX_INPUT (16u << 20)
 #define MAX_OUTPUT (64u << 20)
 
 static void usage(FILE *f)
@@ -23,55 +21,15 @@ static void usage(FILE *f)
           f);
 }
 
-/* Reads a whole file ("-" is stdin) into a malloc'd buffer. */
-static char *read_input(const char *path, size_t *len)
-{
-    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
-    if (!f) {
-        fprintf(stderr, "aerod: %s: %s\n", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0)
-            break;
-        if (n == cap) {
-            if (cap >= MAX_INPUT) {
-                fprintf(stderr, "aerod: %s: larger than %u bytes\n", path, MAX_INPUT);
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            char *p = realloc(buf, cap * 2);
-            if (!p) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = p;
-            cap *= 2;
-        }
-    }
-    if (buf && ferror(f)) {
-        fprintf(stderr, "aerod: %s: read error\n", path);
-        free(buf);
-        buf = NULL;
-    }
-    if (f != stdin)
-        fclose(f);
-    *len = n;
-    return buf;
-}
-
 static int run_route(aerod_route route, const char *path)
 {
     size_t len;
-    char *body = read_input(path, &len);
-    if (!body)
+    char why[128];
+    char *body = aerod_read_file(path, &len, why, sizeof why);
+    if (!body) {
+        fprintf(stderr, "aerod: %s: %s\n", path, why);
         return 2;
+    }
     aerod_outbuf out;
     aerod_outbuf_init(&out, MAX_OUTPUT);
     aerod_api_limits limits = aerod_api_default_limits();
