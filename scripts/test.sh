@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the release and the sanitizer builds, runs
-# every test in both, then checks the example vehicles' stability verdicts.
-# This is the README's test command and what CI runs.
+# every test in both, and checks the example vehicles' stability verdicts
+# with the release build. This is the README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,7 +12,8 @@ for preset in release asan; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
   ctest --preset "$preset"
+  if [ "$preset" = release ]; then
+    echo "== aerod check on the example vehicles ==" >&2
+    build/release/server/aerod check tests/data/*.json
+  fi
 done
-
-echo "== aerod check on the example vehicles ==" >&2
-build/release/server/aerod check tests/data/*.json
