@@ -267,38 +267,6 @@ static void write_finding(jw *w, const aerod_request *r, const aero_stability_re
     jw_object_end(w);
 }
 
-/* The notes' entries come from aerod_write_notes (notes_text.c), which
- * writes a whole "warnings" member: it is written into a scratch buffer as
- * {"warnings":[...]} and its items are copied into this array. */
-static void append_note_items(jw *w, const aerod_request *req, const aero_notes *notes)
-{
-    static const char head[] = "{\"warnings\":[";
-    aerod_outbuf tmp;
-    aerod_outbuf_init(&tmp, w->out->limit);
-    jw t;
-    jw_init(&t, &tmp);
-    jw_object(&t);
-    aerod_write_notes(&t, req, notes);
-    jw_object_end(&t);
-    size_t hl = sizeof head - 1;
-    if (!jw_ok(&t) || tmp.len < hl + 2 || memcmp(tmp.data, head, hl) != 0) {
-        if (tmp.failed)
-            w->out->failed = true;   /* over the output limit, or out of memory */
-        else
-            w->non_finite = true;    /* a note held a NaN: the reply is not good */
-        aerod_outbuf_free(&tmp);
-        return;
-    }
-    size_t n = tmp.len - hl - 2;   /* less the closing "]}" */
-    if (n > 0) {
-        if (w->need_comma[w->depth])
-            aerod_outbuf_append(w->out, ",", 1);
-        aerod_outbuf_append(w->out, tmp.data + hl, n);
-        w->need_comma[w->depth] = true;
-    }
-    aerod_outbuf_free(&tmp);
-}
-
 void aerod_write_all_warnings(jw *w, const aerod_stability_view *v)
 {
     const aerod_request *req = v->req;
@@ -306,7 +274,8 @@ void aerod_write_all_warnings(jw *w, const aerod_stability_view *v)
     const aero_notes *notes = v->notes;
     jw_key(w, "warnings");
     jw_array(w);
-    append_note_items(w, req, notes);
+    for (size_t i = 0; i < notes->n; ++i)
+        aerod_write_note(w, &notes->notes[i]);
     for (size_t i = 0; i < s->n_findings; ++i)
         if (!s->findings[i].duplicates_note)
             write_finding(w, req, s, &s->findings[i]);

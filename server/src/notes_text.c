@@ -111,30 +111,33 @@ static void pointer(const aero_note *n, char *buf, size_t cap)
         aerod_part_pointer(n->part, n->index, n->field, buf, cap);
 }
 
+void aerod_write_note(jw *w, const aero_note *n)
+{
+    char msg[512], ptr[128];
+    sentence(n, msg, sizeof msg);
+    pointer(n, ptr, sizeof ptr);
+    jw_object(w);
+    jw_kstring(w, "code", aero_note_code_name(n->code));
+    jw_kstring(w, "severity", severity_name(n->severity));
+    jw_kstring(w, "message", msg);
+    jw_kstring(w, "pointer", ptr);
+    if (n->source)
+        jw_kstring(w, "source", n->source);
+    if (n->has_mach)
+        jw_knumber(w, "mach", n->mach);
+    if (n->has_alpha)
+        jw_knumber(w, "alpha_deg", n->alpha_deg);
+    if (n->count > 1)
+        jw_kint(w, "occurrences", (long long)n->count);
+    jw_object_end(w);
+}
+
 void aerod_write_notes(jw *w, const aerod_request *req, const aero_notes *notes)
 {
     (void)req;
     jw_key(w, "warnings");
     jw_array(w);
-    for (size_t i = 0; i < notes->n; ++i) {
-        const aero_note *n = &notes->notes[i];
-        char msg[512], ptr[128];
-        sentence(n, msg, sizeof msg);
-        pointer(n, ptr, sizeof ptr);
-        jw_object(w);
-        jw_kstring(w, "code", aero_note_code_name(n->code));
-        jw_kstring(w, "severity", severity_name(n->severity));
-        jw_kstring(w, "message", msg);
-        jw_kstring(w, "pointer", ptr);
-        if (n->source)
-            jw_kstring(w, "source", n->source);
-        if (n->has_mach)
-            jw_knumber(w, "mach", n->mach);
-        if (n->has_alpha)
-            jw_knumber(w, "alpha_deg", n->alpha_deg);
-        if (n->count > 1)
-            jw_kint(w, "occurrences", (long long)n->count);
-        jw_object_end(w);
-    }
+    for (size_t i = 0; i < notes->n; ++i)
+        aerod_write_note(w, &notes->notes[i]);
     jw_array_end(w);
 }
