@@ -2,6 +2,7 @@
 
 import os
 import re
+import subprocess
 import time
 
 from harness import request
@@ -32,6 +33,16 @@ def test_analyze(ctx):
     r = request(ctx.shared().port, "POST", "/v1/analyze", example(ctx), JSON)
     assert r.status == 200 and r.is_json(), (r.status, r.body[:300])
     ctx.schemas.validate("analyze-response.json", r.json())
+
+
+def test_analyze_same_as_cli(ctx):
+    """`aerod analyze FILE` prints the body of POST /v1/analyze, byte for byte
+    (and a newline)."""
+    r = request(ctx.shared().port, "POST", "/v1/analyze", example(ctx), JSON)
+    cli = subprocess.run([ctx.binary, "analyze", os.path.join(ctx.data_dir, "alpha3.json")],
+                         capture_output=True, timeout=20)
+    assert r.status == 200 and cli.returncode == 0, (r.status, cli.returncode)
+    assert cli.stdout == r.body + b"\n", (len(cli.stdout), len(r.body))
 
 
 def test_validate(ctx):
@@ -118,6 +129,7 @@ def test_log_escapes_path(ctx):
 
 def tests(ctx):
     return [(f.__name__, f) for f in (
-        test_healthz, test_version, test_analyze, test_validate, test_media_type_parameters,
+        test_healthz, test_version, test_analyze, test_analyze_same_as_cli, test_validate,
+        test_media_type_parameters,
         test_openapi, test_schemas, test_unknown_schema, test_head, test_query_ignored,
         test_log_lines, test_log_escapes_path)]
