@@ -87,6 +87,7 @@ aero_status aero_drag_prepare(const aero_vehicle *v, const aero_geometry *g,
     s->base_area = 0.25 * PI * d_base * d_base;
     s->nozzle_area = in->has_nozzle ? 0.25 * PI * in->nozzle_exit_diameter * in->nozzle_exit_diameter : 0.0;
     s->nose_half_angle = atan(0.5 * v->nose.diameter / v->nose.length);
+    s->nose_area = 0.25 * PI * v->nose.diameter * v->nose.diameter;
     s->n_fin_sets = v->n_fin_sets;
     for (size_t i = 0; i < v->n_fin_sets; ++i) {
         const aero_fin_set *f = &v->fin_sets[i];
@@ -215,9 +216,12 @@ aero_status aero_drag_at_mach(const aero_drag_setup *s, const aero_air *air, dou
      * (the paper), both faces of every fin on its mean aerodynamic chord,
      * turbulent from the fin's leading edge (the paper: the fins trip it). */
     double friction = cf_body * (s->body_wetted + 0.05 * s->nose_wetted) / S;
+    /* the fuselage form factor 60/f^3 + f/400 (Raymer, "Aircraft design: a
+     * conceptual approach", eq. 12.31, from Hoerner's data) */
     double form = cf_body * s->body_wetted / S *
-                  (60.0 / pow(s->fineness, 3.0) + 0.0025 * s->fineness);   /* Hoerner ch. 6 */
-    double base = 0.0, wave = bridged(cone_wave, s->nose_half_angle, m);
+                  (60.0 / pow(s->fineness, 3.0) + 0.0025 * s->fineness);
+    /* the cone's coefficient is on the nose's base area */
+    double base = 0.0, wave = bridged(cone_wave, s->nose_half_angle, m) * s->nose_area / S;
     for (size_t i = 0; i < s->n_fin_sets; ++i) {
         const struct aero_drag_fin *f = &s->fins[i];
         double cf = aero_cf(re_m * f->mac, 0.0, eps / f->mac, m);

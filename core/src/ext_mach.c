@@ -79,10 +79,13 @@ static void viscous(const aero_extended_setup *s, double mach, double *cna_disp,
     c->part = AERO_PART_VEHICLE;
     c->field = AERO_FIELD_BODY;
     c->notes = notes;
+    /* At Mach 0 there is no flow and no boundary layer: 5.2 and 5.3 are zero. */
+    if (!(re > 0.0)) {
+        *cna_disp = *cna_fric = 0.0;
+        return;
+    }
     aero_check_range(AERO_NOTE_REYNOLDS_RANGE, AERO_WARNING, "ESDU 89008", "Re_L", re, 1e5, 1e9, c);
-    /* At Mach 0 there is no flow: the table's lowest Reynolds number stands
-     * in, and the clamp is reported like any other. */
-    double lre = re > 0.0 ? log10(re) : -1.0;
+    double lre = log10(re);
     double dstar = aero_lookup2(&AERO_T_DELTA_STAR, mach, "Mach", lre, "log10 Re_L", c) * 1e-3 * s->length;
     double cf = aero_lookup2(&AERO_T_CF, mach, "Mach", lre, "log10 Re_L", c) * 1e-3;
     *cna_disp = 8.0 * dstar / s->d;

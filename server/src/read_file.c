@@ -15,6 +15,8 @@ char *aerod_read_file(const char *path, size_t *len, char *why, size_t why_cap)
     }
     size_t cap = 65536, n = 0;
     char *buf = malloc(cap);
+    if (!buf)
+        snprintf(why, why_cap, "out of memory");
     while (buf) {
         size_t got = fread(buf + n, 1, cap - n - 1, f);
         n += got;

@@ -211,6 +211,25 @@ static void fin_sections(void **state)
     assert_true(at(&b, 2.0).wave > at(&b, 0.5).wave);
 }
 
+/* Every term is on the reference area: doubling the reference diameter
+ * quarters each of them, the nose's wave drag (whose cone coefficient is on
+ * the nose's base area) included. */
+static void reference_area_scaling(void **state)
+{
+    (void)state;
+    aero_vehicle big = hpr_boattail();
+    big.has_reference_diameter = true;
+    big.reference_diameter = 0.2;
+    fixture a, b;
+    aero_drag_input in = {0};
+    prepare(&a, hpr_boattail(), in);
+    prepare(&b, big, in);
+    aero_drag_point pa = at(&a, 2.0), pb = at(&b, 2.0);
+    assert_rel(pb.wave, pa.wave / 4.0, 1e-12);
+    assert_rel(pb.skin_friction, pa.skin_friction / 4.0, 1e-12);
+    assert_rel(pb.base, pa.base / 4.0, 1e-12);
+}
+
 /* Calibration: the factor that makes the build-up hit a measured CD. */
 static void calibration(void **state)
 {
@@ -250,6 +269,7 @@ int main(void)
         cmocka_unit_test(continuity_across_regimes),
         cmocka_unit_test(boattail_separation_penalty),
         cmocka_unit_test(fin_sections),
+        cmocka_unit_test(reference_area_scaling),
         cmocka_unit_test(calibration),
         cmocka_unit_test(excrescence_allowances),
     };

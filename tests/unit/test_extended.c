@@ -58,6 +58,9 @@ static void forebody_cross_checks(void **state)
     setup_vehicle(&f, aspire_vehicle());
     aero_extended_point p0 = at(&f, 0.0), p1 = at(&f, 1.0), p05 = at(&f, 0.5);
     assert_rel(part(&p0, AERO_EXT_FOREBODY).cn_alpha, 2.0, 1e-12);
+    /* no flow at Mach 0: no boundary layer, no viscous terms (5.2, 5.3) */
+    assert_near(part(&p0, AERO_EXT_VISCOUS_DISPLACEMENT).cn_alpha, 0.0, 0.0);
+    assert_near(part(&p0, AERO_EXT_VISCOUS_FRICTION).cn_alpha, 0.0, 0.0);
     assert_rel(part(&p0, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);
     assert_rel(part(&p05, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);
     assert_rel(part(&p1, AERO_EXT_FOREBODY).cp, 0.466 * 0.4, 1e-9);

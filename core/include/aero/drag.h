@@ -34,6 +34,7 @@ typedef struct {
     double base_area;             /* aft end, after any separation penalty */
     double nozzle_area;
     double nose_half_angle;       /* equivalent cone atan(R / L_N) */
+    double nose_area;             /* the nose's base area */
     size_t n_fin_sets;
     struct aero_drag_fin {
         double wetted;            /* both faces of every fin */
