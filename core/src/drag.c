@@ -40,20 +40,6 @@ static double frustum_lateral(double len, double r1, double r2)
     return PI * (r1 + r2) * hypot(len, r1 - r2);
 }
 
-static void note(aero_notes *notes, aero_note_code code, aero_part part, size_t index,
-                 aero_field field, const char *source, double value)
-{
-    aero_note n = {0};
-    n.code = code;
-    n.severity = AERO_INFO;
-    n.part = part;
-    n.index = index;
-    n.field = field;
-    n.source = source;
-    n.value = value;
-    aero_notes_add(notes, &n);
-}
-
 aero_status aero_drag_prepare(const aero_vehicle *v, const aero_geometry *g,
                               const aero_drag_input *in, aero_drag_setup *s, aero_notes *notes)
 {
@@ -103,14 +89,15 @@ aero_status aero_drag_prepare(const aero_vehicle *v, const aero_geometry *g,
         d->cos2_le = cos(fg->le_sweep) * cos(fg->le_sweep);
         d->section = f->cross_section;
         if (!f->has_thickness)
-            note(notes, AERO_NOTE_FIN_THICKNESS_MISSING, AERO_PART_FIN_SET, i,
-                 AERO_FIELD_THICKNESS, NULL, 0.0);
+            aero_notes_put(notes, AERO_NOTE_FIN_THICKNESS_MISSING, AERO_INFO, AERO_PART_FIN_SET, i,
+                           AERO_FIELD_THICKNESS, NULL, NULL, 0.0, 0.0, 0.0);
     }
     if (v->nose.shape != AERO_NOSE_CONICAL)
-        note(notes, AERO_NOTE_NOSE_WAVE_DRAG_CONE, AERO_PART_NOSE, 0, AERO_FIELD_NONE,
-             "Niskanen eq. 3.80", s->nose_half_angle * 180.0 / PI);
-    note(notes, AERO_NOTE_DRAG_FLIGHT_AVERAGE, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE,
-         "paper section 6", 0.0);
+        aero_notes_put(notes, AERO_NOTE_NOSE_WAVE_DRAG_CONE, AERO_INFO, AERO_PART_NOSE, 0,
+                       AERO_FIELD_NONE, "Niskanen eq. 3.80", NULL,
+                       s->nose_half_angle * 180.0 / PI, 0.0, 0.0);
+    aero_notes_put(notes, AERO_NOTE_DRAG_FLIGHT_AVERAGE, AERO_INFO, AERO_PART_VEHICLE, 0,
+                   AERO_FIELD_NONE, "paper section 6", NULL, 0.0, 0.0, 0.0);
     return AERO_OK;
 }
 

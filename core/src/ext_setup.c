@@ -28,30 +28,12 @@ double aero_tangent_ogive_ccf(double fineness)
            aero_tangent_ogive_cpf(fineness);
 }
 
-static void note(aero_notes *notes, aero_note_code code, aero_severity sev, aero_part part,
-                 size_t index, aero_field field, const char *source, const char *param,
-                 double value, double lo, double hi)
-{
-    aero_note n = {0};
-    n.code = code;
-    n.severity = sev;
-    n.part = part;
-    n.index = index;
-    n.field = field;
-    n.source = source;
-    n.parameter = param;
-    n.value = value;
-    n.lo = lo;
-    n.hi = hi;
-    aero_notes_add(notes, &n);
-}
-
 static void range(aero_notes *notes, aero_note_code code, aero_part part, size_t index,
                   aero_field field, const char *source, const char *param, double value,
                   double lo, double hi)
 {
     if (value < lo || value > hi)
-        note(notes, code, AERO_WARNING, part, index, field, source, param, value, lo, hi);
+        aero_notes_put(notes, code, AERO_WARNING, part, index, field, source, param, value, lo, hi);
 }
 
 /* Body: planform coefficients 3.18-3.31 with C_Pa = C_ca = 1 (the ESDU sheets
@@ -98,7 +80,7 @@ static void boattail_terms(const aero_vehicle *v, const aero_geometry *g, aero_e
     range(notes, AERO_NOTE_BOATTAIL_SLOPE, AERO_PART_BODY, i, AERO_FIELD_LENGTH, src,
           "half_angle_deg", slope, 2.5, 10.0);
     if (slope > 10.0)
-        note(notes, AERO_NOTE_BOATTAIL_SEPARATION, AERO_WARNING, AERO_PART_BODY, i,
+        aero_notes_put(notes, AERO_NOTE_BOATTAIL_SEPARATION, AERO_WARNING, AERO_PART_BODY, i,
              AERO_FIELD_LENGTH, src, "half_angle_deg", slope, 0.0, 10.0);
 }
 
@@ -112,7 +94,7 @@ static void transition_terms(const aero_vehicle *v, const aero_geometry *g,
         size_t k = s->n_transitions++;
         s->transition_body[k] = i;
         s->transition[k] = aero_barrowman_transition(v, g, i, AERO_COMP_TRANSITION, k);
-        note(notes, AERO_NOTE_TRANSITION_BARROWMAN, AERO_INFO, AERO_PART_BODY, i,
+        aero_notes_put(notes, AERO_NOTE_TRANSITION_BARROWMAN, AERO_INFO, AERO_PART_BODY, i,
              AERO_FIELD_NONE, NULL, NULL, 0, 0, 0);
     }
 }
@@ -158,15 +140,15 @@ static void fin_terms(const aero_vehicle *v, const aero_geometry *g, aero_extend
         e->cp_sub = (aero_barrowman_fin_set(v, g, i).cp - f->position) / cr;        /* 3.13 */
         e->cp_centroid = (xr * (cr + 2.0 * ct) + cr * cr + cr * ct + ct * ct) / (3.0 * (cr + ct)) / cr;
         e->tip_loss = ct * ct / (4.0 * fg->planform_area);
-        note(notes, e->model == AERO_FIN_MODEL_ASPIRE ? AERO_NOTE_FIN_MODEL_ASPIRE
+        aero_notes_put(notes, e->model == AERO_FIN_MODEL_ASPIRE ? AERO_NOTE_FIN_MODEL_ASPIRE
                                                       : AERO_NOTE_FIN_MODEL_GENERAL,
              AERO_INFO, AERO_PART_FIN_SET, i, AERO_FIELD_NONE, NULL, "aspect_ratio",
              fg->aspect_ratio, AERO_ASPIRE_ASPECT_RATIO, fg->taper_ratio);
         if (f->count <= 2)
-            note(notes, AERO_NOTE_FINS_ROLL_DEPENDENT, AERO_WARNING, AERO_PART_FIN_SET, i,
+            aero_notes_put(notes, AERO_NOTE_FINS_ROLL_DEPENDENT, AERO_WARNING, AERO_PART_FIN_SET, i,
                  AERO_FIELD_COUNT, NULL, "count", f->count, 3, 8);
         else if (f->count >= 5)
-            note(notes, AERO_NOTE_FIN_FIN_INTERFERENCE, AERO_INFO, AERO_PART_FIN_SET, i,
+            aero_notes_put(notes, AERO_NOTE_FIN_FIN_INTERFERENCE, AERO_INFO, AERO_PART_FIN_SET, i,
                  AERO_FIELD_COUNT, NULL, "count", f->count, aero_fin_fin_factor(f->count), 0);
     }
 }
@@ -210,9 +192,9 @@ aero_status aero_extended_prepare(const aero_vehicle *v, const aero_geometry *g,
     range(notes, AERO_NOTE_VEHICLE_LENGTH, AERO_PART_VEHICLE, 0, AERO_FIELD_BODY, "ESDU 89014",
           "L/d", s->length / s->d, 6.0, 22.3);
     if (!s->nose_tangent_ogive)
-        note(notes, AERO_NOTE_NOSE_NOT_TANGENT_OGIVE, AERO_WARNING, AERO_PART_NOSE, 0,
+        aero_notes_put(notes, AERO_NOTE_NOSE_NOT_TANGENT_OGIVE, AERO_WARNING, AERO_PART_NOSE, 0,
              AERO_FIELD_NONE, "ESDU 89008/89009", NULL, 0, 0, 0);
-    note(notes, AERO_NOTE_VISCOUS_TURBULENT, AERO_INFO, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE,
+    aero_notes_put(notes, AERO_NOTE_VISCOUS_TURBULENT, AERO_INFO, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE,
          "ESDU 89008", NULL, 0, 0, 0);
     return AERO_OK;
 }

@@ -66,3 +66,21 @@ void aero_notes_add(aero_notes *sink, const aero_note *note)
     sink->notes[sink->n].count = 1;
     sink->n++;
 }
+
+void aero_notes_put(aero_notes *sink, aero_note_code code, aero_severity severity, aero_part part,
+                    size_t index, aero_field field, const char *source, const char *parameter,
+                    double value, double lo, double hi)
+{
+    aero_note n = {0};
+    n.code = code;
+    n.severity = severity;
+    n.part = part;
+    n.index = index;
+    n.field = field;
+    n.source = source;
+    n.parameter = parameter;
+    n.value = value;
+    n.lo = lo;
+    n.hi = hi;
+    aero_notes_add(sink, &n);
+}

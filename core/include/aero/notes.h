@@ -66,4 +66,9 @@ const char *aero_note_code_name(aero_note_code c);
  * index, source and parameter (keeping the value furthest outside the range). */
 void aero_notes_add(aero_notes *sink, const aero_note *note);
 
+/* Adds a note without Mach or angle: aero_notes_add() of the fields given. */
+void aero_notes_put(aero_notes *sink, aero_note_code code, aero_severity severity, aero_part part,
+                    size_t index, aero_field field, const char *source, const char *parameter,
+                    double value, double lo, double hi);
+
 #endif
