@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define DEG(x) ((x) * 180.0 / 3.14159265358979323846)
 
@@ -91,58 +92,46 @@ static void write_fin_models(jw *w, const aero_extended_setup *s)
     jw_array_end(w);
 }
 
+/* An array of one double field of n consecutive structs (the field of the
+ * first at first, the structs stride bytes apart), each times scale. */
+static void strided(jw *w, const char *key, const double *first, size_t stride, size_t n,
+                    double scale)
+{
+    const char *p = (const char *)first;
+    jw_key(w, key);
+    jw_array(w);
+    for (size_t k = 0; k < n; ++k, p += stride) {
+        double v;
+        memcpy(&v, p, sizeof v);
+        jw_number(w, v * scale);
+    }
+    jw_array_end(w);
+}
+
 static void write_alpha(jw *w, const aerod_request *r, const aero_extended_setup *s,
                         const aero_extended_alpha_point *a, size_t n)
 {
+    const size_t st = sizeof a[0];
+    const double len = 1.0 / r->unit->metres;
     jw_key(w, "alpha");
     jw_object(w);
     jw_knumber(w, "mach", s->alpha_mach);
-    jw_key(w, "alpha_deg");
-    jw_array(w);
-    for (size_t k = 0; k < n; ++k)
-        jw_number(w, DEG(a[k].alpha));
-    jw_array_end(w);
-    jw_key(w, "cn");
-    jw_array(w);
-    for (size_t k = 0; k < n; ++k)
-        jw_number(w, a[k].cn);
-    jw_array_end(w);
-    jw_key(w, "cp");
-    jw_array(w);
-    for (size_t k = 0; k < n; ++k)
-        jw_number(w, u(r, a[k].cp));
-    jw_array_end(w);
-    if (r->vehicle.mass.has_cg) {
-        jw_key(w, "static_margin_calibers");
-        jw_array(w);
-        for (size_t k = 0; k < n; ++k)
-            jw_number(w, a[k].margin.calibers);
-        jw_array_end(w);
-    }
-    if (r->vehicle.mass.has_cg_burnout) {
-        jw_key(w, "static_margin_burnout_calibers");
-        jw_array(w);
-        for (size_t k = 0; k < n; ++k)
-            jw_number(w, a[k].margin_burnout.calibers);
-        jw_array_end(w);
-    }
+    strided(w, "alpha_deg", &a[0].alpha, st, n, DEG(1.0));
+    strided(w, "cn", &a[0].cn, st, n, 1.0);
+    strided(w, "cp", &a[0].cp, st, n, len);
+    if (r->vehicle.mass.has_cg)
+        strided(w, "static_margin_calibers", &a[0].margin.calibers, st, n, 1.0);
+    if (r->vehicle.mass.has_cg_burnout)
+        strided(w, "static_margin_burnout_calibers", &a[0].margin_burnout.calibers, st, n, 1.0);
     jw_key(w, "components");
     jw_array(w);
-    for (size_t i = 0; n > 0 && i < a[0].n; ++i) {
+    for (size_t i = 0; i < a[0].n; ++i) {
         char name[32];
         component_name(a[0].c[i].kind, a[0].c[i].index, name, sizeof name);
         jw_object(w);
         jw_kstring(w, "name", name);
-        jw_key(w, "cn");
-        jw_array(w);
-        for (size_t k = 0; k < n; ++k)
-            jw_number(w, a[k].c[i].cn_alpha);
-        jw_array_end(w);
-        jw_key(w, "cp");
-        jw_array(w);
-        for (size_t k = 0; k < n; ++k)
-            jw_number(w, u(r, a[k].c[i].cp));
-        jw_array_end(w);
+        strided(w, "cn", &a[0].c[i].cn_alpha, st, n, 1.0);
+        strided(w, "cp", &a[0].c[i].cp, st, n, len);
         jw_object_end(w);
     }
     jw_array_end(w);
