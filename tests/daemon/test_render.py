@@ -20,10 +20,17 @@ def example(ctx):
         return f.read()
 
 
+def text_of(text):
+    return text.decode("utf-8") if isinstance(text, bytes) else text
+
+
 def svg_root(text):
     root = ET.fromstring(text)
     assert root.tag == SVG_NS + "svg", root.tag
     assert root.get("role") == "img", root.attrib
+    # Presentation attributes, no style sheet: the page inlines the images
+    # under a CSP without inline styles.
+    assert root.find(".//" + SVG_NS + "style") is None and "style=" not in text_of(text)
     return root
 
 

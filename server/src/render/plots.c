@@ -207,7 +207,6 @@ static bool draw(const plot *p, aerod_outbuf *out)
     }
     axis ax = nice_axis(xlo, xhi), ay = nice_axis(ylo, yhi);
     svg_begin(&s, p->id, W, H, p->title, p->desc);
-    svg_raw(&s, "<style>.grid{stroke:#e5e5e5}.tick{stroke:#000}</style>\n");
     svg_raw(&s, "<g id=\"plot\"");
     svg_data(&s, "data-points", (double)p->n);
     if (p->unit)

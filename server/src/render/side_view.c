@@ -156,7 +156,7 @@ static void draw_mark(const frame *f, const char *id, const char *cls, const cha
     double x = X(f, x_m);
     svg_raw(f->s, "<line");
     svg_attr(f->s, "id", id);
-    svg_attr(f->s, "class", cls);
+    svg_class(f->s, cls, false);
     svg_data(f->s, "data-x-m", x_m);
     svg_px(f->s, "x1", x);
     svg_px(f->s, "y1", f->axis - half_height);
@@ -264,13 +264,6 @@ bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
              "and below; marks at the CG and the centres of pressure.",
              len, a->unit->name);
     svg_begin(&s, "side_view", AEROD_SIDE_WIDTH, height, title, desc);
-    svg_raw(&s, "<style>.cg{stroke:#1a7f37;stroke-width:2}text.cg{fill:#1a7f37;stroke:none}"
-                ".cg-burnout{stroke:#1a7f37;stroke-width:2;stroke-dasharray:4 3}"
-                "text.cg-burnout{fill:#1a7f37;stroke:none}"
-                ".cp-barrowman{stroke:#cf222e;stroke-width:2}text.cp-barrowman{fill:#cf222e;"
-                "stroke:none}.cp-extended{stroke:#8250df;stroke-width:2;stroke-dasharray:6 3}"
-                "text.cp-extended{fill:#8250df;stroke:none}.joint{stroke:#1f3a5f;"
-                "stroke-width:0.75}.axis{stroke:#888;stroke-dasharray:8 4}</style>\n");
     svg_raw(&s, "<g id=\"vehicle\"");
     svg_data(&s, "data-scale", k);
     svg_px(&s, "data-origin-x", f.x0);

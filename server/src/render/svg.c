@@ -116,13 +116,42 @@ void svg_begin(svg *s, const char *id, double width, double height, const char *
 
 void svg_end(svg *s) { svg_raw(s, "</svg>\n"); }
 
+/* How each class looks, as presentation attributes rather than a <style>
+ * sheet: a page that inlines the image keeps its look under a
+ * Content-Security-Policy without inline styles, and no rule leaks into
+ * the page. */
+typedef struct {
+    const char *cls, *line, *text;
+} svg_look;
+
+static const svg_look looks[] = {
+    {"cg", " stroke=\"#1a7f37\" stroke-width=\"2\"", " fill=\"#1a7f37\""},
+    {"cg-burnout", " stroke=\"#1a7f37\" stroke-width=\"2\" stroke-dasharray=\"4 3\"",
+     " fill=\"#1a7f37\""},
+    {"cp-barrowman", " stroke=\"#cf222e\" stroke-width=\"2\"", " fill=\"#cf222e\""},
+    {"cp-extended", " stroke=\"#8250df\" stroke-width=\"2\" stroke-dasharray=\"6 3\"",
+     " fill=\"#8250df\""},
+    {"joint", " stroke=\"#1f3a5f\" stroke-width=\"0.75\"", ""},
+    {"axis", " stroke=\"#888\" stroke-dasharray=\"8 4\"", ""},
+    {"grid", " stroke=\"#e5e5e5\"", ""},
+    {"tick", " stroke=\"#000\"", ""},
+};
+
+void svg_class(svg *s, const char *cls, bool text)
+{
+    svg_attr(s, "class", cls);
+    for (size_t i = 0; i < sizeof looks / sizeof looks[0]; i++)
+        if (strcmp(looks[i].cls, cls) == 0)
+            svg_raw(s, text ? looks[i].text : looks[i].line);
+}
+
 void svg_text(svg *s, double x, double y, const char *cls, const char *anchor, const char *text)
 {
     svg_raw(s, "<text");
     svg_px(s, "x", x);
     svg_px(s, "y", y);
     if (cls)
-        svg_attr(s, "class", cls);
+        svg_class(s, cls, true);
     if (anchor)
         svg_attr(s, "text-anchor", anchor);
     svg_raw(s, ">");
@@ -138,7 +167,7 @@ void svg_line(svg *s, double x1, double y1, double x2, double y2, const char *cl
     svg_px(s, "x2", x2);
     svg_px(s, "y2", y2);
     if (cls)
-        svg_attr(s, "class", cls);
+        svg_class(s, cls, false);
     svg_raw(s, "/>\n");
 }
 

@@ -39,6 +39,9 @@ void svg_data(svg *s, const char *name, double v);
 const char *svg_number(double v, char *buf);
 /* A pixel coordinate alone ("12.34"), for path data and point lists. */
 void svg_coord(svg *s, double v);
+/* ` class="cls"` and the class's look (stroke, fill, dashes) as
+ * presentation attributes; text: the look of a label of that class. */
+void svg_class(svg *s, const char *cls, bool text);
 /* <text x y [class] [anchor]>escaped text</text>. anchor may be NULL. */
 void svg_text(svg *s, double x, double y, const char *cls, const char *anchor, const char *text);
 /* <line x1 y1 x2 y2 class/> */
