@@ -30,16 +30,18 @@ target_link_libraries(aerod_api PUBLIC aero_core_static PkgConfig::CJSON PkgConf
 
 # The HTTP layer (http/).
 file(GLOB AEROD_HTTP_SOURCES CONFIGURE_DEPENDS src/http/*.c)
-# openapi.yaml and schemas/*.json, embedded so the binary serves its own contract.
+# openapi.yaml, schemas/*.json and web/*, embedded so the binary serves its
+# own contract and page.
 file(GLOB AEROD_SCHEMA_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/*.json)
+file(GLOB AEROD_WEB_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/*)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${AEROD_SCHEMA_FILES}
+  DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${AEROD_SCHEMA_FILES} ${AEROD_WEB_FILES}
           ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  COMMENT "Embedding openapi.yaml and schemas/"
+  COMMENT "Embedding openapi.yaml, schemas/ and web/"
   VERBATIM)
 add_executable(aerod src/cli/main.c ${AEROD_HTTP_SOURCES}
                ${CMAKE_CURRENT_BINARY_DIR}/generated/http_assets.c)

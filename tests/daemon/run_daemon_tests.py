@@ -26,6 +26,7 @@ import test_protocol  # noqa: E402
 import test_render  # noqa: E402
 import test_routes  # noqa: E402
 import test_shutdown  # noqa: E402
+import test_web  # noqa: E402
 
 SUITE_SECONDS = 55
 SHARED_TIMEOUT = 2  # --connection-timeout of the shared daemon: slowloris cases wait this long
@@ -83,8 +84,8 @@ def main(argv):
     source_dir = argv[2] if len(argv) > 2 else os.path.dirname(os.path.dirname(HERE))
     ctx = Context(os.path.abspath(binary), os.path.abspath(source_dir))
     suite = []
-    for module in (test_config, test_routes, test_csv, test_protocol, test_hostile, test_import,
-                   test_shutdown):
+    for module in (test_config, test_routes, test_web, test_csv, test_protocol, test_hostile,
+                   test_import, test_shutdown):
         suite += module.tests(ctx)
     suite += test_render.tests(ctx)
     suite.append(("test_shared_daemon_exits_0", test_shared_daemon_exits_0))

@@ -129,7 +129,7 @@ def test_405_allow(ctx):
 
 def test_404(ctx):
     port = ctx.shared().port
-    for method, path in (("GET", "/"), ("GET", "/nope"), ("POST", "/v1/analyze/"),
+    for method, path in (("GET", "/nope"), ("POST", "/v1/analyze/"),
                          ("POST", "/V1/ANALYZE"), ("GET", "/healthz/"), ("GET", "/v2/version")):
         r = request(port, method, path, b"{}" if method == "POST" else None, JSON)
         ctx.check_error(r, 404, "not_found", "")

@@ -44,7 +44,15 @@ typedef struct {
     char *owned;               /* malloc'd data MHD frees with the response, or NULL */
     const char *allow;         /* Allow header, or NULL */
     bool preflight;
+    const char *etag;          /* an embedded file's ETag, or NULL */
 } reply;
+
+/* The page may load scripts, styles, images and API calls from the
+ * daemon's own origin only; nothing inline, no framing. On every reply:
+ * an API reply or SVG opened directly gets the same lock-down. */
+static const char content_security_policy[] =
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self'; "
+    "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
 
 static void remember_for_log(request *rq, struct MHD_Connection *c, const char *url,
                              const char *method)
@@ -72,7 +80,13 @@ static bool add_headers(const aerod_http_server *srv, struct MHD_Connection *c,
     if (rep->content_type != NULL &&
         MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, rep->content_type) != MHD_YES)
         return false;
-    if (MHD_add_response_header(r, "X-Content-Type-Options", "nosniff") != MHD_YES)
+    if (MHD_add_response_header(r, "X-Content-Type-Options", "nosniff") != MHD_YES ||
+        MHD_add_response_header(r, "Content-Security-Policy", content_security_policy) != MHD_YES)
+        return false;
+    /* Embedded files change only with the binary: revalidate each time, by ETag. */
+    if (rep->etag != NULL &&
+        (MHD_add_response_header(r, MHD_HTTP_HEADER_ETAG, rep->etag) != MHD_YES ||
+         MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-cache") != MHD_YES))
         return false;
     if (rep->allow != NULL &&
         MHD_add_response_header(r, MHD_HTTP_HEADER_ALLOW, rep->allow) != MHD_YES)
@@ -131,7 +145,8 @@ static enum MHD_Result queue_taken(const aerod_http_server *srv, struct MHD_Conn
     aerod_outbuf_free(out);
     if (data == NULL)
         return MHD_NO;
-    reply rep = {status, content_type, data, len, data, allow, false};
+    reply rep = {.status = status, .content_type = content_type, .data = data, .len = len,
+                 .owned = data, .allow = allow};
     return queue(srv, c, rq, &rep);
 }
 
@@ -308,13 +323,29 @@ static enum MHD_Result answer_import(const aerod_http_server *srv, struct MHD_Co
     return queue_api(srv, c, rq, status, &out, "application/json");
 }
 
+/* An embedded file, or 304 Not Modified when the client holds this version. */
+static enum MHD_Result answer_asset(const aerod_http_server *srv, struct MHD_Connection *c,
+                                    request *rq)
+{
+    const aerod_http_asset *a = rq->route.asset;
+    const char *held = MHD_lookup_connection_value(c, MHD_HEADER_KIND,
+                                                   MHD_HTTP_HEADER_IF_NONE_MATCH);
+    if (held != NULL && aerod_http_etag_listed(held, a->etag)) {
+        reply rep = {.status = MHD_HTTP_NOT_MODIFIED, .etag = a->etag};
+        return queue(srv, c, rq, &rep);
+    }
+    reply rep = {.status = MHD_HTTP_OK, .content_type = rq->route.content_type, .data = a->data,
+                 .len = a->len, .etag = a->etag};
+    return queue(srv, c, rq, &rep);
+}
+
 static enum MHD_Result answer(const aerod_http_server *srv, struct MHD_Connection *c, request *rq,
                               const char *method)
 {
     if (rq->reject.status != 0)
         return queue_reject(srv, c, rq);
     if (strcmp(method, "OPTIONS") == 0) {
-        reply rep = {MHD_HTTP_NO_CONTENT, NULL, NULL, 0, NULL, rq->route.allow, true};
+        reply rep = {.status = MHD_HTTP_NO_CONTENT, .allow = rq->route.allow, .preflight = true};
         return queue(srv, c, rq, &rep);
     }
     switch (rq->route.kind) {
@@ -330,21 +361,11 @@ static enum MHD_Result answer(const aerod_http_server *srv, struct MHD_Connectio
         return queue_json(srv, c, rq, MHD_HTTP_OK, &out, NULL);
     }
     case AEROD_HTTP_HEALTH: {
-        reply rep = {
-            MHD_HTTP_OK, "application/json", health_body, sizeof health_body - 1, NULL, NULL,
-            false};
+        reply rep = {.status = MHD_HTTP_OK, .content_type = "application/json",
+                     .data = health_body, .len = sizeof health_body - 1};
         return queue(srv, c, rq, &rep);
     }
-    case AEROD_HTTP_ASSET: {
-        reply rep = {MHD_HTTP_OK,
-                     rq->route.content_type,
-                     rq->route.asset->data,
-                     rq->route.asset->len,
-                     NULL,
-                     NULL,
-                     false};
-        return queue(srv, c, rq, &rep);
-    }
+    case AEROD_HTTP_ASSET: return answer_asset(srv, c, rq);
     }
     return MHD_NO;
 }

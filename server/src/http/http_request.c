@@ -176,3 +176,22 @@ void aerod_http_check_request(struct MHD_Connection *c, const aerod_http_route *
                route->kind == AEROD_HTTP_IMPORT ? AEROD_MSG_A_DESIGN_FILE_MUST_BE
                                                 : AEROD_MSG_THE_REQUEST_BODY_MUST_BE);
 }
+
+bool aerod_http_etag_listed(const char *if_none_match, const char *etag)
+{
+    size_t n = strlen(etag);
+    const char *p = if_none_match;
+    for (;;) {
+        p += strspn(p, " \t,");
+        if (*p == '\0')
+            return false;
+        if (*p == '*')
+            return true;
+        if (strncmp(p, "W/", 2) == 0)
+            p += 2;
+        size_t len = strcspn(p, ", \t");
+        if (len == n && memcmp(p, etag, n) == 0)
+            return true;
+        p += len;
+    }
+}

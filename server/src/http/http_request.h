@@ -26,6 +26,10 @@ void aerod_http_check_request(struct MHD_Connection *c, const aerod_http_route *
  * then type/any, then any/any). A tie, no Accept, or neither acceptable: JSON. */
 bool aerod_http_prefers_csv(const char *accept);
 
+/* Whether the If-None-Match value lists etag ("*", or among its
+ * comma-separated entity tags, W/ or not: RFC 9110 13.1.2's weak comparison). */
+bool aerod_http_etag_listed(const char *if_none_match, const char *etag);
+
 /* The 413 reply, also used when a chunked body crosses the limit. */
 void aerod_http_reject_too_large(aerod_http_reject *out, size_t max_body);
 

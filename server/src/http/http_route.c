@@ -28,6 +28,38 @@ static const aerod_http_asset *find_asset(const char *name)
     return NULL;
 }
 
+/* The page's file "web/<name>" for the path "/<name>" (no subfolders),
+ * compared in place; "/" is the page itself. */
+static const aerod_http_asset *find_web(const char *url)
+{
+    const char *name = strcmp(url, "/") == 0 ? "index.html" : url + 1;
+    if (strchr(name, '/') != NULL)
+        return NULL;
+    size_t n = strlen(name);
+    for (size_t i = 0; i < aerod_http_asset_count; i++) {
+        const char *a = aerod_http_assets[i].name;
+        if (strncmp(a, "web/", 4) == 0 && strlen(a + 4) == n && memcmp(a + 4, name, n) == 0)
+            return &aerod_http_assets[i];
+    }
+    return NULL;
+}
+
+static const char *media_type(const char *name)
+{
+    static const struct {
+        const char *ext, *type;
+    } types[] = {{".html", "text/html; charset=utf-8"},
+                 {".js", "text/javascript; charset=utf-8"},
+                 {".css", "text/css; charset=utf-8"},
+                 {".json", "application/json"},
+                 {".svg", "image/svg+xml"}};
+    const char *dot = strrchr(name, '.');
+    for (size_t i = 0; dot != NULL && i < sizeof types / sizeof types[0]; i++)
+        if (strcmp(dot, types[i].ext) == 0)
+            return types[i].type;
+    return "application/octet-stream";
+}
+
 bool aerod_http_route_find(const char *url, aerod_http_route *out)
 {
     memset(out, 0, sizeof *out);
@@ -65,6 +97,8 @@ bool aerod_http_route_find(const char *url, aerod_http_route *out)
     } else if (strncmp(url, SCHEMA_PREFIX, sizeof SCHEMA_PREFIX - 1) == 0) {
         out->asset = find_schema(url + sizeof SCHEMA_PREFIX - 1);
         out->content_type = "application/json";
+    } else if ((out->asset = find_web(url)) != NULL) {
+        out->content_type = media_type(out->asset->name);
     }
     return out->asset != NULL;
 }
