@@ -45,6 +45,13 @@ add_test(NAME daemon
           $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
 set_tests_properties(daemon PROPERTIES TIMEOUT 90)
 
+# The page at GET / in Debian's headless Chromium over the DevTools protocol;
+# screenshots at phone and desktop widths land in browser-artefacts/.
+add_test(NAME browser
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_page.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-artefacts)
+set_tests_properties(browser PROPERTIES TIMEOUT 150)
+
 # Every curl example of the README, run against a real daemon.
 add_test(NAME readme_examples
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme/test_readme_examples.py

@@ -1,0 +1,254 @@
+#!/usr/bin/python3
+"""The page at GET / in a real headless Chromium (Debian's), against a real
+`aerod serve` on loopback: it opens analysed, a known vehicle typed into
+it shows the API's numbers, marks and plots, a bad field shows its error
+at that field, and nothing is logged as an error. Screenshots at phone and
+desktop widths go to ARTEFACTS.
+
+usage: test_page.py AEROD SOURCE_DIR ARTEFACTS [CHROMIUM]
+Every number compared is the API's own reply to the same request (checked
+against schemas/), read with an independent HTTP client."""
+
+import copy
+import json
+import os
+import re
+import shutil
+import signal
+import sys
+import traceback
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "daemon"))
+sys.dont_write_bytecode = True
+
+import harness  # noqa: E402
+from cdp import Browser  # noqa: E402
+
+SUITE_SECONDS = 120
+DESKTOP = (1280, 900)
+PHONE = (375, 812)
+PAGE_WEIGHT_GOAL = 100 * 1000  # bytes, uncompressed, everything the page loads
+JSON = {"Content-Type": "application/json"}
+READY = ("document.querySelector('#verdict-text') && document.querySelector('#side-view svg')"
+         " && document.getElementById('status').textContent.startsWith('Analysed')")
+# The only errors a bad field may log: the browser's note of the 400s
+# themselves (the page asks for the analysis and the pictures at once).
+EXPECTED_400 = re.compile(r"^log \(network\): .*status of 400 .* http://127\.0\.0\.1:\d+/v1/(analyze|render)$")
+
+
+def api(port, path, doc):
+    r = harness.request(port, "POST", path, json.dumps(doc).encode(), JSON)
+    return r.status, r.json()
+
+
+def wait_analysed(b, previous=None):
+    """Until the page shows a new analysis (its status line changes)."""
+    b.wait_for(READY, 20, "the page's first analysis")
+    if previous is not None:
+        b.wait_for("document.getElementById('status').textContent !== %s && %s"
+                   % (json.dumps(previous), READY), 20, "a new analysis")
+
+
+def status(b):
+    return b.evaluate("document.getElementById('status').textContent")
+
+
+def enter_vehicle(b, doc):
+    """Types the request into the JSON view, as a user pasting it would."""
+    before = status(b)
+    b.evaluate("document.getElementById('json-view').open = true")
+    b.type_into("json", json.dumps(doc, indent=2))
+    wait_analysed(b, before)
+
+
+def check_numbers(b, reply):
+    """The figures shown are the API's: text to two decimals, data-value exact."""
+    st = reply["stability"]
+    shown = b.evaluate("(() => { const e = document.getElementById('value-margin');"
+                       " return [e.textContent, Number(e.dataset.value)]; })()")
+    want = st["min_static_margin_calibers"]
+    assert shown == ["%.2f cal" % want, want], (shown, want)
+    cp = b.evaluate("Number(document.getElementById('value-cp-extended').dataset.value)")
+    assert cp == reply["extended"]["cp"][0], (cp, reply["extended"]["cp"][0])
+    verdict = b.evaluate("document.getElementById('verdict-text').className")
+    assert verdict == "verdict " + st["verdict"], verdict
+
+
+def check_marks(b, reply):
+    """Each mark's line sits where the API's station falls on the drawing:
+    docs/render.md's scale, x = 40 + x_from_tip * 880 / length in the
+    drawing's units, taken to the screen by the drawing's own transform."""
+    length = reply["vehicle"]["length"]
+    marks = {"cp-extended": reply["extended"]["cp"][0], "cp-barrowman": reply["barrowman"]["cp"],
+             "cg-launch": reply["stability"]["margins"][0]["cg"]}
+    for mark, station in marks.items():
+        got = b.evaluate("""(() => {
+            const line = document.querySelector('#side-view #%s');
+            const svg = line.ownerSVGElement, m = svg.getScreenCTM();
+            const r = line.getBoundingClientRect();
+            return {screen: r.x + r.width / 2, a: m.a, e: m.e};
+        })()""" % mark)
+        user = 40 + station * 880 / length
+        want = got["a"] * user + got["e"]
+        assert abs(got["screen"] - want) <= 1.0, (mark, got, want)
+
+
+def check_plots(b, reply):
+    """Every Mach plot has one point per Mach of the request, at those Machs."""
+    machs = reply["extended"]["mach"]
+    for plot, series in (("cn_alpha", "extended"), ("cp", "extended"), ("margin", "extended"),
+                         ("margin", "extended-burnout"), ("cd", "drag")):
+        got = b.evaluate("[...document.querySelectorAll('#plot-%s [id=%s-series-%s] circle')]"
+                         ".map(c => Number(c.dataset.mach))" % (plot, plot, series))
+        assert got == machs, (plot, series, got, machs)
+
+
+def check_bad_field(b, port, doc):
+    """A negative span: the API's message appears at the span's field."""
+    bad = copy.deepcopy(doc)
+    bad["vehicle"]["fin_sets"][0]["span"] = -5
+    code, err = api(port, "/v1/analyze", bad)
+    assert code == 400, code
+    message = next(e["message"] for e in err["errors"]
+                   if e["pointer"] == "/vehicle/fin_sets/0/span")
+    b.type_into("f:/vehicle/fin_sets/0/span", "-5")
+    shown = b.wait_for("document.getElementById('e:/vehicle/fin_sets/0/span').textContent",
+                       10, "the span's error")
+    assert message in shown, (shown, message)
+    invalid = b.evaluate("document.getElementById('f:/vehicle/fin_sets/0/span')"
+                         ".getAttribute('aria-invalid')")
+    assert invalid == "true", invalid
+    before = status(b)
+    b.type_into("f:/vehicle/fin_sets/0/span", str(doc["vehicle"]["fin_sets"][0]["span"]))
+    wait_analysed(b, before)
+    assert b.evaluate("document.querySelectorAll('[aria-invalid]').length") == 0
+
+
+def check_links(b, reply):
+    """A warning's link brings its field into focus."""
+    pointer = next(w["pointer"] for w in reply["warnings"] if w.get("pointer", "").count("/") >= 2)
+    b.click("#notes a[data-pointer=%s]" % json.dumps(pointer))
+    focused = b.wait_for("document.activeElement && document.activeElement.id", 5)
+    assert focused.startswith("f:") and pointer.startswith(focused[2:]), (focused, pointer)
+
+
+def check_labels(b):
+    """Every control has an accessible name, and Tab reaches the form."""
+    unnamed = b.evaluate("[...document.querySelectorAll('input, select, textarea, button')]"
+                         ".filter(e => !(e.labels && e.labels.length) && !e.getAttribute('aria-label')"
+                         " && !e.textContent.trim()).map(e => e.id || e.outerHTML.slice(0, 60))")
+    assert unnamed == [], unnamed
+    b.evaluate("document.activeElement.blur(); window.scrollTo(0, 0)")
+    seen = set()
+    for _ in range(40):
+        b.key("Tab", "Tab", 9)
+        seen.add(b.evaluate("document.activeElement.id || document.activeElement.tagName"))
+    assert any(s.startswith("f:/vehicle/") for s in seen), sorted(seen)
+
+
+def page_weight(b):
+    """Bytes of the document and every file it loaded (the API's replies apart)."""
+    return b.evaluate("""(() => {
+        const nav = performance.getEntriesByType('navigation')[0];
+        const files = performance.getEntriesByType('resource')
+            .filter(r => !/\\/v1\\/(analyze|render|import)/.test(r.name));
+        return {total: nav.decodedBodySize + files.reduce((s, r) => s + r.decodedBodySize, 0),
+                files: [[nav.name, nav.decodedBodySize]].concat(files.map(r => [r.name, r.decodedBodySize]))};
+    })()""")
+
+
+def check_phone(b, artefacts):
+    b.viewport(*PHONE, mobile=True)
+    b.wait_for("document.documentElement.clientWidth === %d" % PHONE[0], 5)
+    overflow = b.evaluate("document.documentElement.scrollWidth")
+    assert overflow <= PHONE[0], "the page is %d px wide at a %d px phone" % (overflow, PHONE[0])
+    first = b.evaluate("document.querySelector('#verdict-text').getBoundingClientRect().top")
+    assert first < PHONE[1], "the verdict is below the first screen (%d px)" % first
+    b.evaluate("window.scrollTo(0, 0)")
+    b.screenshot(os.path.join(artefacts, "page-phone-375-first-screen.png"), full_page=False)
+    b.screenshot(os.path.join(artefacts, "page-phone-375.png"))
+    b.viewport(*DESKTOP)
+
+
+def test_page(binary, source, artefacts, chromium):
+    d = harness.Daemon(binary, ["--threads", "2"])
+    b = Browser(chromium, *DESKTOP)
+    try:
+        b.viewport(*DESKTOP)
+        b.navigate("http://127.0.0.1:%d/" % d.port)
+        wait_analysed(b)
+        weight = page_weight(b)
+        with open(os.path.join(source, "web", "example.json"), encoding="utf-8") as f:
+            example = json.load(f)
+        code, reply = api(d.port, "/v1/analyze", example)
+        assert code == 200
+        check_numbers(b, reply)
+        b.screenshot(os.path.join(artefacts, "page-desktop-1280.png"))
+
+        with open(os.path.join(source, "tests", "data", "alpha3.json"), encoding="utf-8") as f:
+            known = json.load(f)
+        enter_vehicle(b, known)
+        code, reply = api(d.port, "/v1/analyze", known)
+        assert code == 200
+        check_numbers(b, reply)
+        check_marks(b, reply)
+        check_plots(b, reply)
+        check_labels(b)
+        check_links(b, reply)
+        assert b.errors == [], b.errors
+        check_bad_field(b, d.port, known)
+        unexpected = [e for e in b.errors if not EXPECTED_400.match(e)]
+        assert unexpected == [], unexpected
+        check_phone(b, artefacts)
+        b.viewport(*DESKTOP)
+        print("page weight: %d bytes (%s)" % (weight["total"], ", ".join(
+            "%s %d" % (name.rsplit("/", 1)[-1] or "/", n) for name, n in weight["files"])))
+        assert weight["total"] < PAGE_WEIGHT_GOAL, weight
+    finally:
+        b.close()
+        d.stop()
+
+
+def test_page_with_cors(binary, source, artefacts, chromium):
+    """With --cors-origin naming another site, the page (same origin) works
+    as before and nothing is logged as an error."""
+    d = harness.Daemon(binary, ["--cors-origin", "https://calculator.example"])
+    b = Browser(chromium, *DESKTOP)
+    try:
+        b.navigate("http://127.0.0.1:%d/" % d.port)
+        wait_analysed(b)
+        assert b.evaluate("document.querySelectorAll('#plots svg').length") >= 4
+        assert b.errors == [], b.errors
+    finally:
+        b.close()
+        d.stop()
+
+
+def main(argv):
+    binary, source, artefacts = argv[1], argv[2], argv[3]
+    chromium = argv[4] if len(argv) > 4 else shutil.which("chromium")
+    if not chromium:
+        print("chromium not found: scripts/deps.sh installs Debian's chromium", file=sys.stderr)
+        return 1
+    os.makedirs(artefacts, exist_ok=True)
+    harness.use_schemas(harness.Schemas(source))
+    signal.signal(signal.SIGALRM, lambda *_: (_ for _ in ()).throw(TimeoutError("over %d s" % SUITE_SECONDS)))
+    signal.alarm(SUITE_SECONDS)
+    failed = 0
+    for test in (test_page, test_page_with_cors):
+        try:
+            test(binary, source, artefacts, chromium)
+            print("ok   %s" % test.__name__)
+        except Exception:
+            failed += 1
+            print("FAIL %s\n%s" % (test.__name__, traceback.format_exc()))
+        finally:
+            harness.kill_all()
+    print("screenshots in %s" % artefacts)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
