@@ -52,6 +52,8 @@ tags:
     description: Health and version, for monitors and deployments.
   - name: contract
     description: This document and the JSON Schemas, served by the daemon itself.
+  - name: page
+    description: The calculator page and its files (docs/web.md).
   - name: cors
     description: CORS preflight answers.
 paths:
@@ -2075,6 +2077,67 @@ paths:
           $ref: '#/components/responses/BadTransferEncoding'
         '413':
           $ref: '#/components/responses/ContentTooLarge'
+  /:
+    get:
+      operationId: calculatorPage
+      tags: [page]
+      summary: The calculator page
+      description: |
+        A single-page calculator built on this API (docs/web.md). Its files
+        are served beside it by exact name: `/app.js`, `/form.js`,
+        `/results.js`, `/schema.js`, `/pointer.js`, `/app.css`,
+        `/example.json`, `/favicon.svg`, each with its media type, an ETag
+        and the same headers. Every reply of the daemon carries the
+        Content-Security-Policy below.
+      parameters:
+        - name: If-None-Match
+          in: header
+          required: false
+          description: An ETag the client holds; when it is the page's (weak comparison, lists, `*`), the reply is 304.
+          schema:
+            type: string
+      responses:
+        '200':
+          description: The page.
+          headers:
+            X-Content-Type-Options:
+              $ref: '#/components/headers/X-Content-Type-Options'
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control'
+            Content-Security-Policy:
+              $ref: '#/components/headers/Content-Security-Policy'
+          content:
+            text/html:
+              schema:
+                type: string
+              examples:
+                start:
+                  summary: Its first line
+                  value: "<!doctype html>\n"
+        '304':
+          description: "Not modified: the client's copy is current."
+          headers:
+            ETag:
+              $ref: '#/components/headers/ETag'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '405':
+          $ref: '#/components/responses/MethodNotAllowedGet'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
+    head:
+      operationId: calculatorPageHead
+      tags: [page]
+      summary: The calculator page, headers only
+      responses:
+        '200':
+          $ref: '#/components/responses/HeadOk'
+        '400':
+          $ref: '#/components/responses/BadTransferEncoding'
+        '413':
+          $ref: '#/components/responses/ContentTooLarge'
   /openapi.yaml:
     get:
       operationId: openapiDocument
@@ -2215,6 +2278,21 @@ components:
       schema:
         type: string
         const: nosniff
+    ETag:
+      description: A strong validator of an embedded file (the start of its SHA-256), for If-None-Match.
+      schema:
+        type: string
+        pattern: '^"[0-9a-f]{20}"$'
+    Cache-Control:
+      description: '`no-cache`: keep the file, but revalidate it each time (by ETag).'
+      schema:
+        type: string
+        const: no-cache
+    Content-Security-Policy:
+      description: The same-origin policy of every reply; the page has no inline script or style.
+      schema:
+        type: string
+        const: "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
     Vary:
       description: '`Origin`, when CORS origins are configured (the reply depends on the request''s Origin).'
       schema:

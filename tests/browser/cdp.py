@@ -138,6 +138,12 @@ class Browser:
                       " e.focus(); e.select(); })()" % json.dumps(element_id))
         self.call("Input.insertText", text=text)
 
+    def choose_file(self, selector, path):
+        """Picks path in the file input, as the file dialog would."""
+        root = self.call("DOM.getDocument")["root"]["nodeId"]
+        node = self.call("DOM.querySelector", nodeId=root, selector=selector)["nodeId"]
+        self.call("DOM.setFileInputFiles", files=[os.path.abspath(path)], nodeId=node)
+
     def click(self, selector):
         """A real mouse click at the middle of the element."""
         box = self.evaluate("(() => { const e = document.querySelector(%s);"

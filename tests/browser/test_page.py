@@ -65,15 +65,20 @@ def enter_vehicle(b, doc):
 
 def check_numbers(b, reply):
     """The figures shown are the API's: text to two decimals, data-value exact."""
+    cp = b.evaluate("Number(document.getElementById('value-cp-extended').dataset.value)")
+    assert cp == reply["extended"]["cp"][0], (cp, reply["extended"]["cp"][0])
+    verdict = b.evaluate("[document.getElementById('verdict-text').className,"
+                         " document.getElementById('verdict-text').textContent]")
+    if "stability" not in reply:  # no CG: no margin to show
+        assert verdict[0] == "verdict " and "no CG" in verdict[1], verdict
+        assert b.evaluate("document.getElementById('value-margin')") is None
+        return
     st = reply["stability"]
     shown = b.evaluate("(() => { const e = document.getElementById('value-margin');"
                        " return [e.textContent, Number(e.dataset.value)]; })()")
     want = st["min_static_margin_calibers"]
     assert shown == ["%.2f cal" % want, want], (shown, want)
-    cp = b.evaluate("Number(document.getElementById('value-cp-extended').dataset.value)")
-    assert cp == reply["extended"]["cp"][0], (cp, reply["extended"]["cp"][0])
-    verdict = b.evaluate("document.getElementById('verdict-text').className")
-    assert verdict == "verdict " + st["verdict"], verdict
+    assert verdict[0] == "verdict " + st["verdict"], verdict
 
 
 def check_marks(b, reply):
@@ -124,6 +129,44 @@ def check_bad_field(b, port, doc):
     b.type_into("f:/vehicle/fin_sets/0/span", str(doc["vehicle"]["fin_sets"][0]["span"]))
     wait_analysed(b, before)
     assert b.evaluate("document.querySelectorAll('[aria-invalid]').length") == 0
+
+
+def check_form_edit(b, port, doc):
+    """A form field edited: the JSON view holds the new value and the
+    figures are the API's for the edited request."""
+    edited = copy.deepcopy(doc)
+    edited["vehicle"]["mass"]["cg"] = 160
+    before = status(b)
+    b.type_into("f:/vehicle/mass/cg", "160")
+    wait_analysed(b, before)
+    view = json.loads(b.evaluate("document.getElementById('json').value"))
+    assert view == edited, view
+    code, reply = api(port, "/v1/analyze", edited)
+    assert code == 200
+    check_numbers(b, reply)
+    before = status(b)
+    b.type_into("f:/vehicle/mass/cg", str(doc["vehicle"]["mass"]["cg"]))
+    wait_analysed(b, before)
+
+
+def check_import(b, port, design):
+    """An OpenRocket file opened: the page shows what POST /v1/import makes of it."""
+    with open(design, "rb") as f:
+        r = harness.request(port, "POST", "/v1/import", f.read(), {"Content-Type": "application/xml"})
+    assert r.status == 200, r.status
+    imported = r.json()
+    before = status(b)
+    b.choose_file("#load", design)
+    b.wait_for("document.getElementById('import-note').textContent.startsWith('Imported')", 10,
+               "the import note")
+    wait_analysed(b, before)
+    view = json.loads(b.evaluate("document.getElementById('json').value"))
+    assert view == imported, "the JSON view differs from POST /v1/import's reply"
+    name = b.evaluate("document.getElementById('f:/vehicle/name').value")
+    assert name == imported["vehicle"]["name"], name
+    code, reply = api(port, "/v1/analyze", imported)
+    assert code == 200
+    check_numbers(b, reply)
 
 
 def check_links(b, reply):
@@ -197,7 +240,11 @@ def test_page(binary, source, artefacts, chromium):
         check_plots(b, reply)
         check_labels(b)
         check_links(b, reply)
+        check_form_edit(b, d.port, known)
+        check_import(b, d.port, os.path.join(source, "tests", "import", "designs",
+                                             "single_stage.ork.xml"))
         assert b.errors == [], b.errors
+        enter_vehicle(b, known)
         check_bad_field(b, d.port, known)
         unexpected = [e for e in b.errors if not EXPECTED_400.match(e)]
         assert unexpected == [], unexpected

@@ -206,10 +206,10 @@ static void print_help(FILE *out)
                 o->help);
     }
     fputs("  --help\n      print this help and exit\n\n"
-          "Routes: POST /v1/analyze (JSON, or CSV with Accept: text/csv), POST /v1/validate,\n"
-          "POST /v1/check, POST /v1/render (SVG), POST /v1/import (.ork/.rkt), GET /healthz,\n"
-          "GET /v1/version, GET /openapi.yaml, GET /v1/schemas/{name}; HEAD is served as GET,\n"
-          "OPTIONS answers CORS preflights.\n",
+          "Routes: GET / (the calculator page; its files by name), POST /v1/analyze (JSON, or\n"
+          "CSV with Accept: text/csv), POST /v1/validate, POST /v1/check, POST /v1/render (SVG),\n"
+          "POST /v1/import (.ork/.rkt), GET /healthz, GET /v1/version, GET /openapi.yaml,\n"
+          "GET /v1/schemas/{name}; HEAD is served as GET, OPTIONS answers CORS preflights.\n",
           out);
 }
 

@@ -145,8 +145,12 @@ static enum MHD_Result queue_taken(const aerod_http_server *srv, struct MHD_Conn
     aerod_outbuf_free(out);
     if (data == NULL)
         return MHD_NO;
-    reply rep = {.status = status, .content_type = content_type, .data = data, .len = len,
-                 .owned = data, .allow = allow};
+    reply rep = {.status = status,
+                 .content_type = content_type,
+                 .data = data,
+                 .len = len,
+                 .owned = data,
+                 .allow = allow};
     return queue(srv, c, rq, &rep);
 }
 
@@ -334,8 +338,11 @@ static enum MHD_Result answer_asset(const aerod_http_server *srv, struct MHD_Con
         reply rep = {.status = MHD_HTTP_NOT_MODIFIED, .etag = a->etag};
         return queue(srv, c, rq, &rep);
     }
-    reply rep = {.status = MHD_HTTP_OK, .content_type = rq->route.content_type, .data = a->data,
-                 .len = a->len, .etag = a->etag};
+    reply rep = {.status = MHD_HTTP_OK,
+                 .content_type = rq->route.content_type,
+                 .data = a->data,
+                 .len = a->len,
+                 .etag = a->etag};
     return queue(srv, c, rq, &rep);
 }
 
@@ -361,8 +368,10 @@ static enum MHD_Result answer(const aerod_http_server *srv, struct MHD_Connectio
         return queue_json(srv, c, rq, MHD_HTTP_OK, &out, NULL);
     }
     case AEROD_HTTP_HEALTH: {
-        reply rep = {.status = MHD_HTTP_OK, .content_type = "application/json",
-                     .data = health_body, .len = sizeof health_body - 1};
+        reply rep = {.status = MHD_HTTP_OK,
+                     .content_type = "application/json",
+                     .data = health_body,
+                     .len = sizeof health_body - 1};
         return queue(srv, c, rq, &rep);
     }
     case AEROD_HTTP_ASSET: return answer_asset(srv, c, rq);
