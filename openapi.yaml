@@ -91,6 +91,29 @@ paths:
             type: string
             enum: [mach, alpha, drag]
             default: mach
+        - name: include
+          in: query
+          required: false
+          description: >-
+            The blocks of the JSON reply, comma-separated, over the request's
+            `include`: summary, vehicle, barrowman, extended, at_mach, drag,
+            stability, warnings (default every block but at_mach).
+            `include=summary` is the short reply. An unknown name gets 400
+            `out_of_range`.
+          schema:
+            type: string
+            pattern: '^(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings)(,(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings))*$'
+          example: summary,at_mach
+        - name: min_severity
+          in: query
+          required: false
+          description: >-
+            The least severity of the reply's warnings, over the request's
+            `min_severity` (default warning: infos are withheld and counted in
+            summary.warnings.withheld). Any other value gets 400 `out_of_range`.
+          schema:
+            type: string
+            enum: [info, warning, error]
       requestBody:
         required: true
         content:
@@ -149,6 +172,34 @@ paths:
                   summary: The reply for tests/data/alpha3.json
                   value:
                     {
+                      "summary": {
+                        "verdict": "warn",
+                        "static_margin": {
+                          "calibers": 3.16535,
+                          "percent": 25.3228,
+                          "method": "barrowman",
+                          "cg": "cg",
+                          "cg_position": 175
+                        },
+                        "launch": {
+                          "mach": 0.1,
+                          "cp": 251.581,
+                          "cp_calibers": 10.4825,
+                          "cn_alpha": 30.9352,
+                          "method": "extended"
+                        },
+                        "drag": {
+                          "mach": 0.3,
+                          "cd": 0.814179
+                        },
+                        "warnings": {
+                          "error": 0,
+                          "warning": 5,
+                          "info": 6,
+                          "withheld": 6,
+                          "min_severity": "warning"
+                        }
+                      },
                       "units": "mm",
                       "vehicle": {
                         "name": "Small three-fin model rocket",
@@ -1020,12 +1071,6 @@ paths:
                       },
                       "warnings": [
                         {
-                          "code": "FIN_MODEL_GENERAL",
-                          "severity": "info",
-                          "message": "fin set 0 (aspect ratio 2.5, taper 0.6) is not the Aspire planform (2.029, 0.327): the general fin model is used",
-                          "pointer": "/vehicle/fin_sets/0"
-                        },
-                        {
                           "code": "BODY_LENGTH_OUT_OF_RANGE",
                           "severity": "warning",
                           "message": "cylinder length / d = 9.58333 is outside the range of ESDU 89008 (10 to 20, paper section 8)",
@@ -1033,31 +1078,10 @@ paths:
                           "source": "ESDU 89008"
                         },
                         {
-                          "code": "VISCOUS_TERMS_TURBULENT",
-                          "severity": "info",
-                          "message": "the viscous corrections (equ. 5.2, 5.3) assume a fully turbulent boundary layer: reasonable for supersonic flight and HPR vehicles, not for small model rockets",
-                          "pointer": "/vehicle",
-                          "source": "ESDU 89008"
-                        },
-                        {
                           "code": "FINS_FRONTAL_AREA",
                           "severity": "warning",
                           "message": "the fins' edges present 80 % of the body's frontal area, over 50 %: their pressure and base drag dominate the build-up (give thinner fins, or rounded or airfoil sections)",
                           "pointer": "/vehicle/fin_sets"
-                        },
-                        {
-                          "code": "NOSE_WAVE_DRAG_EQUIVALENT_CONE",
-                          "severity": "info",
-                          "message": "the nose's supersonic wave drag is that of its equivalent cone (half-angle 9.73 deg, Niskanen eq. 3.80): an upper estimate for ogive and Haack shapes",
-                          "pointer": "/vehicle/nose",
-                          "source": "Niskanen eq. 3.80"
-                        },
-                        {
-                          "code": "DRAG_FLIGHT_AVERAGE",
-                          "severity": "info",
-                          "message": "flown drag has averaged about 0.5 subsonic and 0.6 supersonic, more than build-ups predict (paper section 6, 'the missing drag conundrum'): calibrate with flight data (conditions.drag_calibration)",
-                          "pointer": "/vehicle",
-                          "source": "paper section 6"
                         },
                         {
                           "code": "DRAG_ABOVE_GENERIC",
@@ -1081,19 +1105,6 @@ paths:
                           "message": "the gust angle at rail exit is 11.3 deg but the angle-of-attack sweep stops at 10 deg: the margin at the gust angle is not known (extend conditions.alpha_deg)",
                           "pointer": "/conditions/alpha_deg",
                           "alpha_deg": 11.3099
-                        },
-                        {
-                          "code": "MARGIN_WEATHERCOCK",
-                          "severity": "info",
-                          "message": "the launch static margin is 3.17 calibres (Barrowman) with the CG at 175 mm (vehicle.mass.cg), over 3: so stable a vehicle weathercocks, turning into the wind as it leaves the rail",
-                          "pointer": "/vehicle/mass/cg"
-                        },
-                        {
-                          "code": "DAMPING_SINGLE_PLANE",
-                          "severity": "info",
-                          "message": "damping ratio 0.0789, natural frequency 3.05 Hz at 15 m/s: this single-plane analysis (pitch rotation only) underestimates the damping, because the vehicle is also free to move laterally, which raises the frequency and the damping (paper section 4, its Ref. 8)",
-                          "pointer": "/vehicle/mass/pitch_inertia",
-                          "mach": 0.0440795
                         }
                       ]
                     }

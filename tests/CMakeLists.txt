@@ -43,7 +43,7 @@ add_test(NAME cli_render
 add_test(NAME daemon
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/daemon/run_daemon_tests.py
           $<TARGET_FILE:aerod> ${PROJECT_SOURCE_DIR})
-set_tests_properties(daemon PROPERTIES TIMEOUT 90)
+set_tests_properties(daemon PROPERTIES TIMEOUT 200)
 
 # The page at GET / in Debian's headless Chromium over the DevTools protocol;
 # screenshots at phone and desktop widths land in browser-artefacts/.

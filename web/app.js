@@ -47,7 +47,7 @@ async function analyze() {
   const started = performance.now();
   $("status").textContent = "Analysing…";
   try {
-    const [a, r] = await Promise.all([post("/v1/analyze", body, undefined, mine.signal), post("/v1/render", body, undefined, mine.signal)]);
+    const [a, r] = await Promise.all([post("/v1/analyze?min_severity=info", body, undefined, mine.signal), post("/v1/render", body, undefined, mine.signal)]);
     if (a.status !== 200) {
       form.showErrors(a.doc.errors || [a.doc.error]);
       results.showErrors(a.doc);

@@ -35,7 +35,7 @@ READY = ("document.querySelector('#verdict-text') && document.querySelector('#si
          " && document.getElementById('status').textContent.startsWith('Analysed')")
 # The only errors a bad field may log: the browser's note of the 400s
 # themselves (the page asks for the analysis and the pictures at once).
-EXPECTED_400 = re.compile(r"^log \(network\): .*status of 400 .* http://127\.0\.0\.1:\d+/v1/(analyze|render)$")
+EXPECTED_400 = re.compile(r"^log \(network\): .*status of 400 .* http://127\.0\.0\.1:\d+/v1/(analyze\?min_severity=info|render)$")
 
 
 def api(port, path, doc):

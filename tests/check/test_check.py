@@ -476,7 +476,7 @@ try:
         cli.pop("file", None)
         check(f"POST /v1/check {name}: 200", status == 200, status)
         check(f"POST /v1/check {name}: same as the CLI", json.loads(reply) == cli)
-        status, _, reply = post(port, "/v1/analyze", body)
+        status, _, reply = post(port, "/v1/analyze?min_severity=info", body)
         a = json.loads(reply)
         check(f"analyze {name}: the stability block", a.get("stability") == cli["stability"])
         # analyze also runs the drag build-up, whose notes check does not need
@@ -484,6 +484,19 @@ try:
                 "FINS_FRONTAL_AREA", "DRAG_ABOVE_GENERIC"}
         check(f"analyze {name}: the warnings",
               [w for w in a.get("warnings", []) if w["code"] not in drag] == cli["warnings"])
+        # By default analyze withholds the infos, and says how many.
+        status, _, reply = post(port, "/v1/analyze", body)
+        quiet = json.loads(reply)
+        infos = [w for w in a["warnings"] if w["severity"] == "info"]
+        check(f"analyze {name}: infos withheld by default, and counted",
+              quiet["warnings"] == [w for w in a["warnings"] if w["severity"] != "info"] and
+              quiet["summary"]["warnings"]["withheld"] == len(infos) and
+              quiet["summary"]["warnings"]["info"] == len(infos),
+              quiet["summary"]["warnings"])
+        check(f"analyze {name}: the summary's margin is the verdict's",
+              quiet["summary"].get("verdict") == cli["verdict"] and
+              quiet["summary"]["static_margin"]["calibers"] ==
+              cli["stability"]["min_static_margin_calibers"], quiet["summary"])
     for ex in EXAMPLES:
         status, _, reply = post(port, "/v1/check", ex.read_bytes())
         check(f"POST /v1/check {ex.name}", status == 200 and
@@ -496,7 +509,8 @@ try:
     check("POST /v1/check bad vehicle: the CLI's errors", cli["errors"] == err["errors"])
     status, allow, _ = post(port, "/v1/check", None, "GET")
     check("GET /v1/check: 405 with Allow", status == 405 and "POST" in (allow or ""), status)
-    status, _, reply = post(port, "/v1/analyze", (DATA / "no_cg.json").read_bytes())
+    status, _, reply = post(port, "/v1/analyze?min_severity=info",
+                            (DATA / "no_cg.json").read_bytes())
     a = json.loads(reply)
     check("analyze without a CG: no stability block, NO_CG among the warnings",
           "stability" not in a and "NO_CG" in codes(a), sorted(codes(a)))

@@ -5,7 +5,7 @@ usage: run_daemon_tests.py AEROD [SOURCE_DIR]
 AEROD defaults to $AEROD_BIN; SOURCE_DIR (holding openapi.yaml and
 schemas/) to the repository this file is in. Prints one line per test and
 ends with `N passed, M failed`; exits 1 on any failure. The whole run is
-bounded by a 55 s alarm, and every daemon is killed on the way out."""
+bounded by a 150 s alarm, and every daemon is killed on the way out."""
 
 import os
 import signal
@@ -26,9 +26,10 @@ import test_protocol  # noqa: E402
 import test_render  # noqa: E402
 import test_routes  # noqa: E402
 import test_shutdown  # noqa: E402
+import test_summary  # noqa: E402
 import test_web  # noqa: E402
 
-SUITE_SECONDS = 55
+SUITE_SECONDS = 150
 SHARED_TIMEOUT = 2  # --connection-timeout of the shared daemon: slowloris cases wait this long
 
 
@@ -84,8 +85,8 @@ def main(argv):
     source_dir = argv[2] if len(argv) > 2 else os.path.dirname(os.path.dirname(HERE))
     ctx = Context(os.path.abspath(binary), os.path.abspath(source_dir))
     suite = []
-    for module in (test_config, test_routes, test_web, test_csv, test_protocol, test_hostile,
-                   test_import, test_shutdown):
+    for module in (test_config, test_routes, test_web, test_summary, test_csv, test_protocol,
+                   test_hostile, test_import, test_shutdown):
         suite += module.tests(ctx)
     suite += test_render.tests(ctx)
     suite.append(("test_shared_daemon_exits_0", test_shared_daemon_exits_0))

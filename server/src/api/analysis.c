@@ -146,3 +146,12 @@ void aerod_analysis_free(aerod_analysis *a)
     free(a->alpha_values);
     free(a);
 }
+
+size_t aerod_lowest_mach(const aerod_analysis *a)
+{
+    size_t lo = 0;
+    for (size_t i = 1; i < a->n_mach; ++i)
+        if (a->mach[i].mach < a->mach[lo].mach)
+            lo = i;
+    return lo;
+}

@@ -51,6 +51,10 @@ static inline double aerod_len(const aerod_analysis *a, double metres)
     return aerod_shown(a->unit, AEROD_Q_LENGTH, metres);
 }
 
+/* The index of the sweep's lowest Mach: the launch condition of the
+ * summary and the side view. */
+size_t aerod_lowest_mach(const aerod_analysis *a);
+
 int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis **out,
                        aerod_errors *errs);
 void aerod_analysis_free(aerod_analysis *a);

@@ -13,6 +13,7 @@
 #include "json/json_ext.h"
 #include "json/json_out.h"
 #include "json/json_stability.h"
+#include "json/json_summary.h"
 #include "render/render.h"
 #include "version.h"
 
@@ -48,8 +49,33 @@ static aerod_run run_of(aerod_route route)
     return AEROD_RUN_ANALYZE;
 }
 
+/* The analyze reply: the blocks the view chose, the summary first. */
+static void write_analyze(jw *w, const aerod_analysis *a, unsigned blocks, aero_severity min)
+{
+    if (blocks & AEROD_BLOCK_SUMMARY)
+        aerod_write_summary(w, a, min);
+    jw_kstring(w, "units", a->unit->name);
+    if (blocks & AEROD_BLOCK_VEHICLE)
+        aerod_write_vehicle(w, a);
+    if (blocks & AEROD_BLOCK_BARROWMAN)
+        aerod_write_barrowman(w, a);
+    if (blocks & AEROD_BLOCK_EXTENDED)
+        aerod_write_extended(w, a);
+    if (blocks & AEROD_BLOCK_AT_MACH)
+        aerod_write_at_mach(w, a);
+    if (blocks & AEROD_BLOCK_DRAG)
+        aerod_write_drag(w, a);
+    /* Like the margins, the block needs a CG; without one the NO_CG
+     * finding is among the warnings. */
+    if ((blocks & AEROD_BLOCK_STABILITY) && a->stab.has_margin)
+        aerod_write_stability(w, a);
+    if (blocks & AEROD_BLOCK_WARNINGS)
+        aerod_write_warnings(w, a, min);
+}
+
 /* The reply of a route from the analysis. */
-static void write_reply(jw *w, aerod_route route, const aerod_analysis *a)
+static void write_reply(jw *w, aerod_route route, const aerod_analysis *a, const aerod_view *req,
+                        const aerod_view *over)
 {
     if (route == AEROD_ROUTE_CHECK) {
         aerod_write_check(w, a);
@@ -60,26 +86,22 @@ static void write_reply(jw *w, aerod_route route, const aerod_analysis *a)
         return;
     }
     jw_object(w);
-    if (route == AEROD_ROUTE_VALIDATE)
-        jw_kbool(w, "valid", true);
-    aerod_write_vehicle(w, a);
     if (route == AEROD_ROUTE_ANALYZE) {
-        aerod_write_barrowman(w, a);
-        aerod_write_extended(w, a);
-        aerod_write_drag(w, a);
-        /* Like the margins, the block needs a CG; without one the NO_CG
-         * finding is among the warnings. */
-        if (a->stab.has_margin)
-            aerod_write_stability(w, a);
+        write_analyze(w, a, aerod_view_blocks(req, over), aerod_view_min_severity(req, over));
+    } else {
+        jw_kbool(w, "valid", true);
+        jw_kstring(w, "units", a->unit->name);
+        aerod_write_vehicle(w, a);
+        aerod_write_warnings(w, a, AERO_INFO);
     }
-    aerod_write_all_warnings(w, a);
     jw_object_end(w);
 }
 
 /* Everything after a valid parse: the core's results, written out; the
  * analysis handed to the caller when it asks for it. */
 static int analyze(aerod_route route, const aerod_request *req, const aerod_csv_table *csv,
-                   aerod_outbuf *out, aerod_errors *errs, aerod_analysis **keep)
+                   const aerod_view *view, aerod_outbuf *out, aerod_errors *errs,
+                   aerod_analysis **keep)
 {
     aerod_analysis *a = NULL;
     int status = aerod_analysis_run(run_of(route), req, &a, errs);
@@ -90,7 +112,7 @@ static int analyze(aerod_route route, const aerod_request *req, const aerod_csv_
         if (csv) {
             ok = aerod_write_csv(out, a, *csv);
         } else {
-            write_reply(&w, route, a);
+            write_reply(&w, route, a, &req->view, view);
             ok = jw_ok(&w);
         }
         status = 200;
@@ -158,8 +180,8 @@ static void apply_overrides(const aerod_check_overrides *o, aerod_request *r)
 
 static int handle(aerod_route route, const aerod_api_limits *limits,
                   const aerod_check_overrides *overrides, const aerod_csv_table *csv,
-                  const char *body, size_t len, aerod_outbuf *out, aerod_errors *errs,
-                  aerod_analysis **keep)
+                  const aerod_view *view, const char *body, size_t len, aerod_outbuf *out,
+                  aerod_errors *errs, aerod_analysis **keep)
 {
     /* cJSON needs the NUL inside the length it is given. */
     char *text = malloc(len + 1);
@@ -173,7 +195,7 @@ static int handle(aerod_route route, const aerod_api_limits *limits,
         text[len] = '\0';
         if (aerod_parse_request(text, len, limits, req, errs)) {
             apply_overrides(overrides, req);
-            status = analyze(route, req, csv, out, errs, keep);
+            status = analyze(route, req, csv, view, out, errs, keep);
         } else {
             status = reply_errors(out, errs, 400);
         }
@@ -189,7 +211,18 @@ int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const ch
     aerod_errors *errs = calloc(1, sizeof *errs);
     if (!errs)
         return internal_error(out, AEROD_MSG_OUT_OF_MEMORY);
-    int status = handle(route, limits, NULL, NULL, body, len, out, errs, NULL);
+    int status = handle(route, limits, NULL, NULL, NULL, body, len, out, errs, NULL);
+    free(errs);
+    return status;
+}
+
+int aerod_api_analyze(const aerod_api_limits *limits, const aerod_view *view, const char *body,
+                      size_t len, aerod_outbuf *out)
+{
+    aerod_errors *errs = calloc(1, sizeof *errs);
+    if (!errs)
+        return internal_error(out, AEROD_MSG_OUT_OF_MEMORY);
+    int status = handle(AEROD_ROUTE_ANALYZE, limits, NULL, NULL, view, body, len, out, errs, NULL);
     free(errs);
     return status;
 }
@@ -200,7 +233,8 @@ int aerod_api_analyze_csv(const aerod_api_limits *limits, aerod_csv_table table,
     aerod_errors *errs = calloc(1, sizeof *errs);
     if (!errs)
         return internal_error(out, AEROD_MSG_OUT_OF_MEMORY);
-    int status = handle(AEROD_ROUTE_ANALYZE, limits, NULL, &table, body, len, out, errs, NULL);
+    int status = handle(AEROD_ROUTE_ANALYZE, limits, NULL, &table, NULL, body, len, out, errs,
+                        NULL);
     free(errs);
     return status;
 }
@@ -211,7 +245,7 @@ int aerod_api_check(const aerod_api_limits *limits, const aerod_check_overrides 
 {
     errs->n = errs->total = 0;
     *analysis = NULL;
-    return handle(AEROD_ROUTE_CHECK, limits, overrides, NULL, body, len, out, errs, analysis);
+    return handle(AEROD_ROUTE_CHECK, limits, overrides, NULL, NULL, body, len, out, errs, analysis);
 }
 
 int aerod_api_analysis(const aerod_api_limits *limits, const char *body, size_t len,

@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include "api/errors.h"
 #include "csv/csv_out.h"
+#include "api/view.h"
 #include "json/outbuf.h"
 
 typedef enum {
@@ -36,6 +37,11 @@ aerod_api_limits aerod_api_default_limits(void);
  * document), or 500 (out is incomplete: out of memory or over out->limit). */
 int aerod_api_handle(aerod_route route, const aerod_api_limits *limits, const char *body,
                      size_t len, aerod_outbuf *out);
+
+/* POST /v1/analyze and `aerod analyze` with the query's or the command
+ * line's include and min_severity (view; NULL: the request's own). */
+int aerod_api_analyze(const aerod_api_limits *limits, const aerod_view *view, const char *body,
+                      size_t len, aerod_outbuf *out);
 
 /* POST /v1/analyze with Accept: text/csv, and `aerod analyze --format csv`:
  * as aerod_api_handle(AEROD_ROUTE_ANALYZE, ...), but with 200 out holds the

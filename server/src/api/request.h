@@ -8,6 +8,7 @@
 #include "aero/case.h"
 #include "api/api.h"
 #include "api/units.h"
+#include "api/view.h"
 
 #define AEROD_MAX_POINTS AEROD_API_MAX_POINTS   /* hard cap of a Mach or angle sweep */
 #define AEROD_MAX_NAME 128      /* bytes of vehicle.name */
@@ -16,6 +17,7 @@ typedef struct {
     aero_case c;
     const aerod_unit *unit;
     char name[AEROD_MAX_NAME + 1];
+    aerod_view view;                  /* "include" and "min_severity" */
     double mach[AEROD_MAX_POINTS];    /* c.conditions.mach points here */
     double alpha[AEROD_MAX_POINTS];   /* c.conditions.alpha (radians) */
 } aerod_request;

@@ -23,6 +23,8 @@ static void usage(FILE *f)
 {
     fputs("usage: aerod analyze FILE|- [DESIGN OPTIONS] [--format json|csv [--table "
           "mach|alpha|drag]]\n"
+          "                                [--include BLOCK,...] [--min-severity "
+          "info|warning|error]\n"
           "                                analyse one request or design file, print the reply\n"
           "                                JSON or a CSV table (drag: \"mach,cd\" rows for "
           "RocketPy)\n"
@@ -41,11 +43,13 @@ static void usage(FILE *f)
           f);
 }
 
-/* `aerod analyze`'s output: the JSON reply, or a CSV table. */
+/* `aerod analyze`'s output: the JSON reply (its blocks and warnings as
+ * view chooses), or a CSV table. */
 typedef struct {
     bool csv;
     bool has_table;
     aerod_csv_table table;
+    aerod_view view;
 } output_args;
 
 /* --format json|csv and --table NAME (as --opt VALUE or --opt=VALUE): 1 when
@@ -56,7 +60,9 @@ static int output_take(output_args *o, int argc, char **argv, int *i)
     size_t nl = eq ? (size_t)(eq - arg) : strlen(arg);
     bool format = nl == 8 && strncmp(arg, "--format", 8) == 0;
     bool table = nl == 7 && strncmp(arg, "--table", 7) == 0;
-    if (!format && !table)
+    bool include = nl == 9 && strncmp(arg, "--include", 9) == 0;
+    bool severity = nl == 14 && strncmp(arg, "--min-severity", 14) == 0;
+    if (!format && !table && !include && !severity)
         return 0;
     const char *val = eq ? eq + 1 : *i + 1 < argc ? argv[*i + 1] : NULL;
     if (!val) {
@@ -65,6 +71,22 @@ static int output_take(output_args *o, int argc, char **argv, int *i)
     }
     if (!eq)
         ++*i;
+    if (include) {
+        if (!(o->view.has_blocks = aerod_block_list(val, &o->view.blocks))) {
+            fprintf(stderr, "aerod analyze: --include takes a list of: %s (got %s)\n",
+                    AEROD_BLOCK_NAMES, val);
+            return -1;
+        }
+        return 1;
+    }
+    if (severity) {
+        if (!(o->view.has_min_severity = aerod_severity_find(val, &o->view.min_severity))) {
+            fprintf(stderr, "aerod analyze: --min-severity takes info, warning or error (got %s)\n",
+                    val);
+            return -1;
+        }
+        return 1;
+    }
     if (format) {
         if (strcmp(val, "csv") != 0 && strcmp(val, "json") != 0) {
             fprintf(stderr, "aerod analyze: --format takes json or csv (got %s)\n", val);
@@ -163,6 +185,7 @@ static int run_route(aerod_route route, const char *path, const design_args *a,
     aerod_api_limits limits = aerod_api_default_limits();
     bool csv = o && o->csv;
     int status = csv ? aerod_api_analyze_csv(&limits, o->table, body, len, &out)
+                 : o ? aerod_api_analyze(&limits, &o->view, body, len, &out)
                      : aerod_api_handle(route, &limits, body, len, &out);
     free(body);
     return print_reply(status, &out, csv && status == 200);
@@ -279,13 +302,14 @@ int main(int argc, char **argv)
     bool analyze = strcmp(cmd, "analyze") == 0, validate = strcmp(cmd, "validate") == 0;
     if (analyze || validate || strcmp(cmd, "import") == 0) {
         design_args a;
-        output_args o = {false, false, AEROD_CSV_MACH};
+        output_args o = {.table = AEROD_CSV_MACH};
         const char *path = file_and_options(argc, argv, &a, analyze ? &o : NULL);
         if (!path)
             return 2;
         if (!analyze && !validate)
             return run_import(path, &a);
-        return run_route(analyze ? AEROD_ROUTE_ANALYZE : AEROD_ROUTE_VALIDATE, path, &a, &o);
+        return run_route(analyze ? AEROD_ROUTE_ANALYZE : AEROD_ROUTE_VALIDATE, path, &a,
+                         analyze ? &o : NULL);
     }
     usage(stderr);
     return 2;

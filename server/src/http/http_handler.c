@@ -267,6 +267,23 @@ static enum MHD_Result answer_analyze_csv(const aerod_http_server *srv, struct M
     return queue_api(srv, c, rq, status, &out, "text/csv; charset=utf-8");
 }
 
+/* ?include=a,b and ?min_severity=S of POST /v1/analyze, over the
+ * request's own. false: one is bad, msg says which. */
+static bool query_view(struct MHD_Connection *c, aerod_view *v, char *msg, size_t cap)
+{
+    const char *inc = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "include");
+    const char *sev = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "min_severity");
+    if (inc && !(v->has_blocks = aerod_block_list(inc, &v->blocks))) {
+        snprintf(msg, cap, AEROD_MSG_INCLUDE_QUERY, AEROD_BLOCK_NAMES);
+        return false;
+    }
+    if (sev && !(v->has_min_severity = aerod_severity_find(sev, &v->min_severity))) {
+        snprintf(msg, cap, "%s", AEROD_MSG_MIN_SEVERITY_QUERY);
+        return false;
+    }
+    return true;
+}
+
 static enum MHD_Result answer_api(const aerod_http_server *srv, struct MHD_Connection *c,
                                   request *rq)
 {
@@ -284,10 +301,16 @@ static enum MHD_Result answer_api(const aerod_http_server *srv, struct MHD_Conne
     aerod_route api = rq->route.kind == AEROD_HTTP_ANALYZE ? AEROD_ROUTE_ANALYZE
                       : rq->route.kind == AEROD_HTTP_CHECK ? AEROD_ROUTE_CHECK
                                                            : AEROD_ROUTE_VALIDATE;
+    aerod_view view = {0};
+    char msg[160];
+    if (api == AEROD_ROUTE_ANALYZE && !query_view(c, &view, msg, sizeof msg))
+        return queue_error(srv, c, rq, MHD_HTTP_BAD_REQUEST, "out_of_range", msg);
+    const char *body = rq->body != NULL ? rq->body : "";
     aerod_outbuf out;
     aerod_outbuf_init(&out, srv->cfg->max_response);
-    int status = aerod_api_handle(api, &srv->cfg->limits, rq->body != NULL ? rq->body : "", rq->len,
-                                  &out);
+    int status = api == AEROD_ROUTE_ANALYZE
+                     ? aerod_api_analyze(&srv->cfg->limits, &view, body, rq->len, &out)
+                     : aerod_api_handle(api, &srv->cfg->limits, body, rq->len, &out);
     return queue_api(srv, c, rq, status, &out, "application/json");
 }
 

@@ -21,11 +21,12 @@ void aerod_write_diag(jw *w, const aero_diag *d, const aerod_text_ctx *ctx)
     jw_object_end(w);
 }
 
-void aerod_write_diags(jw *w, const aero_diags *diags, const aerod_text_ctx *ctx)
+void aerod_write_diags(jw *w, const aero_diags *diags, const aerod_text_ctx *ctx, aero_severity min)
 {
     jw_key(w, "warnings");
     jw_array(w);
     for (size_t i = 0; i < diags->n; ++i)
-        aerod_write_diag(w, &diags->items[i], ctx);
+        if (diags->items[i].severity >= min)
+            aerod_write_diag(w, &diags->items[i], ctx);
     jw_array_end(w);
 }

@@ -9,6 +9,8 @@
 /* One diagnostic as a warning object. */
 void aerod_write_diag(jw *w, const aero_diag *d, const aerod_text_ctx *ctx);
 /* The "warnings" array of every diagnostic of the stream. */
-void aerod_write_diags(jw *w, const aero_diags *diags, const aerod_text_ctx *ctx);
+/* The "warnings" array: the diagnostics of severity min and above. */
+void aerod_write_diags(jw *w, const aero_diags *diags, const aerod_text_ctx *ctx,
+                       aero_severity min);
 
 #endif

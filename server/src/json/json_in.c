@@ -535,6 +535,45 @@ static void limit_errors(const aerod_request *req, aerod_errors *errs)
     errs->total += sink.dropped;
 }
 
+/* "include": the reply's blocks, a list of their names; "min_severity":
+ * the least severity of the warnings returned. */
+static void read_view(walk *w, const cJSON *include, const cJSON *min_severity, aerod_view *v)
+{
+    static const char *const SEVERITIES[] = {"info", "warning", "error"};
+    static const aero_severity SEVERITY[] = {AERO_INFO, AERO_WARNING, AERO_ERROR};
+    size_t s;
+    if (walk_enum(w, min_severity, "min_severity", false, SEVERITIES, N(SEVERITIES), &s)) {
+        v->has_min_severity = true;
+        v->min_severity = SEVERITY[s];
+    }
+    if (!include)
+        return;
+    size_t saved = walk_push_key(w, "include");
+    if (!cJSON_IsArray(include)) {
+        walk_error(w, "wrong_type", AEROD_MSG_MUST_BE_AN_ARRAY_GOT, walk_type_name(include));
+    } else if (cJSON_GetArraySize(include) == 0) {
+        walk_error(w, "out_of_range", AEROD_MSG_INCLUDE_EMPTY);
+    } else {
+        v->has_blocks = true;
+        size_t i = 0;
+        for (const cJSON *e = include->child; e; e = e->next, i++) {
+            size_t at = walk_push_index(w, i);
+            unsigned b = cJSON_IsString(e)
+                             ? aerod_block_find(e->valuestring, strlen(e->valuestring))
+                             : 0;
+            if (!cJSON_IsString(e))
+                walk_error(w, "wrong_type", AEROD_MSG_MUST_BE_A_STRING_GOT, walk_type_name(e));
+            else if (b == 0)
+                walk_error(w, "invalid_value", AEROD_MSG_MUST_BE_ONE_OF, AEROD_BLOCK_NAMES);
+            else if (v->blocks & b)
+                walk_error(w, "invalid_value", AEROD_MSG_INCLUDE_TWICE);
+            v->blocks |= b;
+            walk_pop(w, at);
+        }
+    }
+    walk_pop(w, saved);
+}
+
 bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
                          aerod_request *req, aerod_errors *errs)
 {
@@ -558,7 +597,8 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     }
     walk w;
     walk_init(&w, errs);
-    static const char *const K[] = {"vehicle", "conditions", "launch", "flight", "import"};
+    static const char *const K[] = {"vehicle", "conditions", "launch",      "flight",
+                                    "import",  "include",    "min_severity"};
     const cJSON *f[N(K)];
     if (walk_object(&w, root, K, N(K), f)) {
         /* What `aerod import` wrote about the design: carried, not read. */
@@ -578,6 +618,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
         MEMBER(&w, f[2], "launch", read_launch(&w, f[2], &req->c.flight));
         /* after the vehicle: cg_positions are in its unit */
         MEMBER(&w, f[3], "flight", read_flight(&w, f[3], req));
+        read_view(&w, f[5], f[6], &req->view);
     }
     cJSON_Delete(root);
     if (errs->total)

@@ -85,7 +85,6 @@ static void write_fin_sets(jw *w, const aerod_analysis *r, const aero_geometry *
 void aerod_write_vehicle(jw *w, const aerod_analysis *r)
 {
     const aero_geometry *g = &r->p.geometry;
-    jw_kstring(w, "units", r->unit->name);
     jw_key(w, "vehicle");
     jw_object(w);
     if (r->name[0])

@@ -11,7 +11,7 @@
 
 /* Lengths in the request's unit. */
 
-static const char *method_name(aero_method m)
+const char *aerod_method_name(aero_method m)
 {
     return m == AERO_METHOD_BARROWMAN ? "barrowman" : "extended";
 }
@@ -25,11 +25,11 @@ static void cg_pointer(const aero_cg_stability *c, char *buf, size_t cap)
     }
 }
 
-/* The "warnings" array: every diagnostic of the stream. */
-void aerod_write_all_warnings(jw *w, const aerod_analysis *v)
+/* The "warnings" array: the diagnostics of the stream of severity min and above. */
+void aerod_write_warnings(jw *w, const aerod_analysis *v, aero_severity min)
 {
     aerod_text_ctx ctx = {v->unit, &v->stab};
-    aerod_write_diags(w, &v->diags, &ctx);
+    aerod_write_diags(w, &v->diags, &ctx, min);
 }
 
 /* The verdict's reasons: its findings other than info. */
@@ -166,7 +166,7 @@ static void write_cg(jw *w, const aerod_analysis *v, const aero_cg_stability *c)
     jw_knumber(w, "min_calibers", c->min.calibers);
     jw_knumber(w, "min_percent", c->min.percent_length);
     jw_knumber(w, "min_at_mach", c->min_mach);
-    jw_kstring(w, "min_method", method_name(c->min_method));
+    jw_kstring(w, "min_method", aerod_method_name(c->min_method));
     if (c->has_transonic) {
         jw_key(w, "transonic");
         jw_object(w);
@@ -283,7 +283,7 @@ void aerod_write_stability(jw *w, const aerod_analysis *v)
         jw_knumber(w, "min_static_margin_calibers", s->min.calibers);
         jw_knumber(w, "min_static_margin_percent", s->min.percent_length);
         jw_knumber(w, "at_mach", s->min_mach);
-        jw_kstring(w, "method", method_name(s->min_method));
+        jw_kstring(w, "method", aerod_method_name(s->min_method));
         jw_kstring(w, "at_cg", src);
         jw_knumber(w, "cg", aerod_len(r, c->x));
     }
@@ -322,6 +322,6 @@ void aerod_write_check(jw *w, const aerod_analysis *v)
     jw_knumber(w, "length_calibers", v->p.geometry.length_calibers);
     jw_object_end(w);
     aerod_write_stability(w, v);
-    aerod_write_all_warnings(w, v);
+    aerod_write_warnings(w, v, AERO_INFO);
     jw_object_end(w);
 }

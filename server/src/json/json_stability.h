@@ -13,8 +13,10 @@
 /* The "stability" object. */
 void aerod_write_stability(jw *w, const aerod_analysis *v);
 
-/* The "warnings" array: every diagnostic of the stream. */
-void aerod_write_all_warnings(jw *w, const aerod_analysis *v);
+/* The "warnings" array: the diagnostics of severity min and above. */
+void aerod_write_warnings(jw *w, const aerod_analysis *v, aero_severity min);
+/* "barrowman" or "extended". */
+const char *aerod_method_name(aero_method m);
 
 /* The whole reply of POST /v1/check (and of one vehicle of `aerod check
  * --format json`): verdict, units, a vehicle summary, stability, warnings. */

@@ -213,15 +213,6 @@ static void method_margins(char *buf, size_t cap, const char *what, const aero_m
     snprintf(buf, cap, "%s %s%s%s%s", what, l, b[0] ? " (burnout " : "", b, b[0] ? ")" : "");
 }
 
-static size_t lowest_mach(const aerod_analysis *a)
-{
-    size_t lo = 0;
-    for (size_t i = 1; i < a->n_mach; ++i)
-        if (a->mach[i].mach < a->mach[lo].mach)
-            lo = i;
-    return lo;
-}
-
 static void draw_caption(const frame *f, const aerod_analysis *a, size_t lo, double y)
 {
     char buf[420], b[200], e[200], what[80], mach[SVG_NUMBER_MAX];
@@ -276,7 +267,7 @@ bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
     draw_body(&f, a);
     svg_line(&s, f.x0 - 10, f.axis, X(&f, g->length) + 10, f.axis, "axis");
     svg_raw(&s, "</g>\n");
-    size_t lo = lowest_mach(a);
+    size_t lo = aerod_lowest_mach(a);
     svg_raw(&s, "<g id=\"marks\">\n");
     int row = 0;
     if (v->mass.has_cg)
