@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""Rewrites the reply examples of openapi.yaml ("The reply for tests/data/X")
-with what aerod returns for that file today, so they cannot drift from the
-code. With --check, changes nothing and exits 1 if any example is stale.
+"""Rewrites the reply examples of contract/openapi.source.yaml ("The reply for
+tests/data/X") with what aerod returns for that file today, so they cannot
+drift from the code, and bundles openapi.yaml again
+(scripts/bundle_openapi.py). With --check, changes nothing and exits 1 if
+any example is stale.
 
 usage: scripts/update_openapi_examples.py AEROD [--check]"""
 import json
@@ -11,7 +13,7 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SPEC = ROOT / "openapi.yaml"
+SPEC = ROOT / "contract" / "openapi.source.yaml"
 MARK = re.compile(r"^(\s*)summary: The reply for tests/data/(\S+\.json)")
 ROUTE = re.compile(r"^  /v1/(analyze|validate|check):")
 
@@ -55,10 +57,11 @@ def main():
         out.append(line)
         i += 1
     if check:
-        print(f"openapi.yaml: {stale} stale reply example(s)")
+        print(f"contract/openapi.source.yaml: {stale} stale reply example(s)")
         sys.exit(1 if stale else 0)
     SPEC.write_text("\n".join(out))
-    print(f"openapi.yaml: {stale} example(s) rewritten")
+    print(f"contract/openapi.source.yaml: {stale} example(s) rewritten")
+    subprocess.run([sys.executable, str(ROOT / "scripts" / "bundle_openapi.py")], check=True)
 
 
 main()

@@ -17,6 +17,8 @@
 #       version pinned in package.json; installed with `npm ci` when
 #       node_modules/.bin/redocly is missing) reports no error and no warning;
 #   (e) the reply examples of openapi.yaml are what aerod prints today.
+#   openapi.yaml is generated (scripts/bundle_openapi.py) from
+#   contract/openapi.source.yaml and schemas/; (d) checks it is fresh.
 #
 # Needs /usr/bin/python3 with Debian's python3-jsonschema and python3-yaml,
 # and node/npm for (d). Prints one line per check; the last line is
@@ -93,10 +95,22 @@ done
 helper cases "$ROOT" "$AEROD" "$ROOT/tests/contract/requests.json"
 
 echo "== (d) openapi.yaml"
-helper openapi-examples "$ROOT/openapi.yaml"
+helper openapi-examples "$ROOT/contract/openapi.source.yaml"
+if "$PY" "$ROOT/scripts/bundle_openapi.py" --check; then
+    pass "openapi.yaml is the fresh bundle of contract/openapi.source.yaml and schemas/"
+else
+    fail "openapi.yaml is stale: run scripts/bundle_openapi.py"
+fi
+if grep -q 'prefixItems\|\$defs' "$ROOT/openapi.yaml"; then
+    fail "openapi.yaml holds prefixItems or \$defs: the bundle must be self-contained"
+else
+    pass "openapi.yaml: no prefixItems, no \$defs"
+fi
 REDOCLY="$ROOT/node_modules/.bin/redocly"
-if [ ! -x "$REDOCLY" ]; then
-    echo "node_modules/.bin/redocly missing: npm ci"
+OPENAPI_TS="$ROOT/node_modules/.bin/openapi-typescript"
+TSC="$ROOT/node_modules/.bin/tsc"
+if [ ! -x "$REDOCLY" ] || [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ]; then
+    echo "node_modules/.bin: a tool is missing: npm ci"
     if ! npm ci --no-audit --no-fund >"$TMP/npm.log" 2>&1; then
         tail -n 20 "$TMP/npm.log"
     fi
@@ -114,6 +128,29 @@ else
     else
         "$REDOCLY" lint openapi.yaml --format=stylish 2>&1 | grep -v '[║╔╚]' | tail -n 40
         fail "redocly lint openapi.yaml: exit status $status, $errors errors, $warnings warnings"
+    fi
+fi
+
+echo "== (d2) openapi-typescript: typed requests and replies compile"
+if [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ]; then
+    fail "openapi-typescript or tsc is not installed and npm ci failed"
+else
+    mkdir -p "$TMP/ts"
+    cp "$ROOT/tests/contract/typescript/client.ts" "$TMP/ts/client.ts"
+    TSFLAGS=(--noEmit --strict --target es2020 --module es2020 --moduleResolution node)
+    if ! "$OPENAPI_TS" "$ROOT/openapi.yaml" -o "$TMP/ts/aerod.d.ts" >"$TMP/ts/gen.log" 2>&1; then
+        fail "openapi-typescript openapi.yaml: $(tail -n 3 "$TMP/ts/gen.log")"
+    elif "$TSC" "${TSFLAGS[@]}" "$TMP/ts/client.ts" >"$TMP/ts/tsc.log" 2>&1; then
+        pass "openapi-typescript types: a request literal and a reply read compile (tsc --strict)"
+    else
+        fail "tsc on tests/contract/typescript/client.ts: $(head -n 5 "$TMP/ts/tsc.log")"
+    fi
+    # The negative control: the types do check (a unit aerod does not know fails).
+    sed 's/units: "mm"/units: "millimetres"/' "$TMP/ts/client.ts" >"$TMP/ts/wrong.ts"
+    if "$TSC" "${TSFLAGS[@]}" "$TMP/ts/wrong.ts" >/dev/null 2>&1; then
+        fail "tsc accepted a request with units \"millimetres\": the types check nothing"
+    else
+        pass "tsc rejects a request with units \"millimetres\""
     fi
 fi
 
