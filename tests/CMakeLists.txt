@@ -34,6 +34,10 @@ target_compile_definitions(test_csv PRIVATE AEROD_DATA_DIR="${CMAKE_CURRENT_SOUR
 add_test(NAME cli_analyze
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:aerod>
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# One version: `aerod --version`, GET /v1/version and openapi.yaml against project(VERSION).
+add_test(NAME cli_version
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
 # `aerod render FILE --out DIR` into a temporary directory.
 add_test(NAME cli_render
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:aerod>

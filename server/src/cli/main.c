@@ -16,6 +16,7 @@
 #include "http/serve.h"
 #include "import/import.h"
 #include "render/render.h"
+#include "version.h"
 
 #define MAX_OUTPUT (64u << 20)
 
@@ -37,6 +38,7 @@ static void usage(FILE *f)
           "       aerod check [OPTIONS] FILE...  stability verdict of vehicle files for CI\n"
           "                                (aerod check --help; exit 0 pass, 1 fail, 2 bad input)\n"
           "       aerod serve [OPTIONS]    run the HTTP daemon (aerod serve --help)\n"
+          "       aerod --version          print the version and the build\n"
           "exit status: 0 success, 2 bad input or usage, 1 internal error\n",
           f);
 }
@@ -267,6 +269,11 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
         usage(stdout);
         return 0;
+    }
+    if (strcmp(cmd, "--version") == 0) {
+        /* The project's version (CMakeLists.txt) and git describe of the build. */
+        printf("aerod %s (build %s)\n", AEROD_VERSION, AEROD_BUILD);
+        return fflush(stdout) != 0 ? 1 : 0;
     }
     /* libxml2's one-time setup, before any thread may parse. */
     xmlInitParser();
