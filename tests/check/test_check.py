@@ -335,7 +335,9 @@ if root is not None:
     # timestamp, hostname, tests, failures, errors, time, and in an aggregate
     # document id and package; children in order: properties, testcase*,
     # system-out, system-err; <testcase name classname time> with at most one
-    # of skipped, error, failure, which need a type.
+    # of skipped, error, failure, which need a type. A checked vehicle's test
+    # case also has its own properties (first) and system-out (last), as
+    # Jenkins, GitLab and pytest's writer have them.
     check("junit: root", root.tag == "testsuites" and not root.attrib, root.attrib)
     suites = list(root)
     check("junit: one testsuite", len(suites) == 1 and suites[0].tag == "testsuite")
@@ -360,13 +362,18 @@ if root is not None:
     for c in cases:
         check("junit: testcase attributes", c.get("name") and c.get("classname") and
               DECIMAL.match(c.get("time", "")), c.attrib)
-        kids = [k.tag for k in c]
+        kids = [k.tag for k in c if k.tag not in ("properties", "system-out")]
         check("junit: at most one outcome", len(kids) <= 1 and
               set(kids) <= {"failure", "error", "skipped"}, kids)
+        tags_c = [k.tag for k in c]
+        check("junit: testcase child order", tags_c in (kids, ["properties", *kids, "system-out"]),
+              tags_c)
         for k in c:
             if k.tag in ("failure", "error"):
                 check("junit: outcome type", k.get("type"), k.attrib)
-    outcome = {c.get("name").split(" (")[0]: [k.tag for k in c] for c in cases}
+    outcome = {c.get("name").split(" (")[0]: [k.tag for k in c
+                                              if k.tag not in ("properties", "system-out")]
+               for c in cases}
     check("junit: pass has none", outcome[str(files[0])] == [])
     check("junit: warn passes without --strict", outcome[str(files[1])] == [])
     check("junit: fail is a failure", outcome[str(files[2])] == ["failure"])
@@ -376,6 +383,42 @@ if root is not None:
     check("junit: failure type is the first reason", f.get("type") == "MARGIN_NEGATIVE", f.attrib)
     check("junit: system-out holds the report", "aerod check: 4 vehicles" in
           (s.find("system-out").text or ""))
+    # A warn vehicle passes, but its warnings are in its test case: the
+    # verdict and one "warning" property per warning, and the same lines
+    # (severity, code, pointer, message; the text report's) in its system-out,
+    # the text report's lines for it; every warning of `--format json` is
+    # among them.
+    _, text_out, _ = run(files[1])
+    want = [l[2:] for l in text_out.splitlines()
+            if re.match(r"^  (error|warning|info) [A-Z_]+ at ", l)]
+    _, jdoc = check_json(files[1])
+    jwarn = [f"{w['severity']} {w['code']} at {w['pointer'] or '/'}: {w['message']}"
+             for w in jdoc["vehicles"][0]["warnings"] if w["severity"] != "info"]
+    check("junit: the warn vehicle has a warning", jwarn and set(jwarn) <= set(want) and
+          any(" MARGIN_BELOW_RECOMMENDED at /vehicle/mass/cg: " in w for w in want),
+          (jwarn, want))
+    warn_case = [c for c in cases if c.get("name").startswith(str(files[1]))][0]
+    props = warn_case.find("properties")
+    check("junit: warn case has properties", props is not None)
+    if props is not None:
+        pairs = [(q.get("name"), q.get("value")) for q in props]
+        check("junit: warn case verdict property", pairs[:1] == [("verdict", "warn")], pairs)
+        check("junit: warn case warning properties", [v for n, v in pairs[1:]] == want and
+              all(n == "warning" for n, _ in pairs[1:]), pairs)
+    sysout = warn_case.find("system-out")
+    check("junit: warn case system-out has a line per warning",
+          sysout is not None and (sysout.text or "").splitlines() == want,
+          sysout is not None and sysout.text)
+    pass_case = [c for c in cases if c.get("name").startswith(str(files[0]))][0]
+    check("junit: pass case verdict property",
+          pass_case.find("properties/property").attrib == {"name": "verdict", "value": "pass"})
+    bad_case = [c for c in cases if c.get("name").startswith(str(files[3]))][0]
+    check("junit: bad input case has no warnings", [k.tag for k in bad_case] == ["error"])
+rc, out, _ = run("--format", "junit", "--verbose", files[1])
+c = ET.fromstring(out).find("testsuite/testcase")
+check("junit --verbose: the info notes too",
+      any(l.startswith("info FIN_MODEL_GENERAL at /vehicle/fin_sets/0: ")
+          for l in (c.find("system-out").text or "").splitlines()), out[:3000])
 rc, out, _ = run("--format", "junit", "--strict", files[1])
 root = ET.fromstring(out)
 c = root.find("testsuite/testcase")

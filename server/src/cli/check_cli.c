@@ -30,7 +30,7 @@ static void usage(FILE *f)
           "  --config NAME              the designs' motor configuration (default: each one's)\n"
           "  --format text|json|junit|github  report format (default text)\n"
           "  --strict                  a warn verdict fails the check too\n"
-          "  --verbose                 text: list every note of the methods as well\n"
+          "  --verbose                 every note of the methods too (text, junit, github)\n"
           "  --min-margin CAL          minimum static margin, calibres (default 1.0, the paper's "
           "one calibre)\n"
           "  --recommended-margin CAL  replaces the suggested-margin table's value\n"

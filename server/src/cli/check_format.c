@@ -304,7 +304,10 @@ void check_write_github(FILE *f, const check_item *items, size_t n, const check_
  * it: <testsuites> of <testsuite name timestamp hostname tests failures
  * errors time id package> holding <properties>, the <testcase name
  * classname time> elements (each with at most one <failure type message> or
- * <error type message>), <system-out> and <system-err>. */
+ * <error type message>), <system-out> and <system-err>. A test case also
+ * carries its own <properties> (before the outcome) and <system-out>
+ * (after it), as Jenkins, GitLab and pytest's writer have them, so that a
+ * vehicle that passes with warnings shows them in the test report. */
 
 static void xml_escape(FILE *f, const char *s)
 {
@@ -353,6 +356,79 @@ static void junit_error(FILE *f, const check_item *it)
         fputc('\n', f);
     }
     fputs("</error>\n", f);
+}
+
+/* One shown diagnostic of a vehicle as one line: severity, code, pointer,
+ * message (the text report's words). */
+static void junit_diag_line(FILE *f, const check_item *it, const aero_diag *d)
+{
+    char msg[640], ptr[256];
+    words(it, d, msg, sizeof msg, ptr, sizeof ptr);
+    fprintf(f, "%s %s at ", aero_severity_name(d->severity), aero_code_name(d->code));
+    xml_escape(f, *ptr ? ptr : "/");
+    fputs(": ", f);
+    xml_escape(f, msg);
+}
+
+/* An import warning of a design as one line of the same form. */
+static void junit_import_text(FILE *f, const char *code, const char *component, const char *message)
+{
+    fprintf(f, "warning %s at ", code);
+    xml_escape(f, *component ? component : "/");
+    fputs(": ", f);
+    xml_escape(f, message);
+}
+
+static void junit_import_property(FILE *f, const check_item *it, const char *code,
+                                  const char *component, const char *message)
+{
+    (void)it;
+    fputs("        <property name=\"warning\" value=\"", f);
+    junit_import_text(f, code, component, message);
+    fputs("\"/>\n", f);
+}
+
+static void junit_import_line(FILE *f, const check_item *it, const char *code,
+                              const char *component, const char *message)
+{
+    (void)it;
+    junit_import_text(f, code, component, message);
+    fputc('\n', f);
+}
+
+/* A checked vehicle's verdict and warnings as the test case's <properties>
+ * (verdict, then one "warning" property per line) and the same lines in its
+ * <system-out>: the design's import warnings, then every diagnostic the text
+ * report shows. `props` chooses which of the two is written. */
+static void junit_case_warnings(FILE *f, const check_item *it, const check_options *o, bool props)
+{
+    if (it->verdict == CHECK_ERROR)
+        return;
+    const aero_diags *ds = diags_of(it);
+    if (props) {
+        fputs("      <properties>\n", f);
+        fprintf(f, "        <property name=\"verdict\" value=\"%s\"/>\n",
+                check_verdict_name(it->verdict));
+        import_warnings(f, it, junit_import_property);
+        for (size_t i = 0; i < ds->n; ++i) {
+            if (!shown(&ds->items[i], o))
+                continue;
+            fputs("        <property name=\"warning\" value=\"", f);
+            junit_diag_line(f, it, &ds->items[i]);
+            fputs("\"/>\n", f);
+        }
+        fputs("      </properties>\n", f);
+        return;
+    }
+    fputs("      <system-out>", f);
+    import_warnings(f, it, junit_import_line);
+    for (size_t i = 0; i < ds->n; ++i) {
+        if (!shown(&ds->items[i], o))
+            continue;
+        junit_diag_line(f, it, &ds->items[i]);
+        fputc('\n', f);
+    }
+    fputs("</system-out>\n", f);
 }
 
 /* The failure or error of one test case, if any. */
@@ -424,7 +500,9 @@ void check_write_junit(FILE *f, const check_item *items, size_t n, const check_o
         xml_attr(f, "name", tc);
         xml_attr(f, "classname", "aerod.check");
         fprintf(f, " time=\"%.3f\">\n", it->seconds);
+        junit_case_warnings(f, it, o, true);
         junit_outcome(f, it, o);
+        junit_case_warnings(f, it, o, false);
         fputs("    </testcase>\n", f);
     }
     /* The text report, for the CI server's console view. */
