@@ -45,6 +45,12 @@ add_subdirectory(core)
 add_subdirectory(server)
 add_subdirectory(bench)
 
+# The man page and the bash completion (bash-completion's directory for
+# completions loaded on demand).
+install(FILES docs/aerod.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES share/bash-completion/aerod
+  DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/bash-completion/completions)
+
 if(AEROD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -38,6 +38,13 @@ add_test(NAME cli_analyze
 add_test(NAME cli_version
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.py $<TARGET_FILE:aerod>
           ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+# The man page and the bash completion against the binary's --help texts.
+add_test(NAME docs_manpage
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_manpage.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_completion.sh $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
 # `aerod render FILE --out DIR` into a temporary directory.
 add_test(NAME cli_render
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:aerod>
