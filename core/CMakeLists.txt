@@ -39,6 +39,13 @@ install(TARGETS aero_core_static aero_core_shared
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/aero DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-configure_file(aero.pc.in ${CMAKE_CURRENT_BINARY_DIR}/aero.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aero.pc
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# aero.pc is written when installing, with the prefix of the installation
+# (`cmake --install --prefix DIR`, or /usr in CPack's package), not the one
+# configured.
+install(CODE "
+  set(CMAKE_INSTALL_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+  set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+  set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/aero.pc.in\" \"${CMAKE_CURRENT_BINARY_DIR}/install/aero.pc\" @ONLY)
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig\" TYPE FILE
+       FILES \"${CMAKE_CURRENT_BINARY_DIR}/install/aero.pc\")")
