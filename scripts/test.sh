@@ -2,8 +2,10 @@
 # Installs what is missing; runs the static checks (scripts/lint.sh: format,
 # cppcheck, gcc -fanalyzer); builds the release (gcc), the clang and the
 # sanitizer builds, each with warnings as errors, and runs every test in
-# each; and checks the example vehicles' stability verdicts with the release
-# build. This is the README's test command and what CI runs.
+# each; checks the example vehicles' stability verdicts with the release
+# build, and builds its Debian package, installs it and runs the installed
+# aerod (scripts/test_package.sh). This is the README's test command and
+# what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,5 +27,7 @@ for preset in release clang asan; do
   if [ "$preset" = release ]; then
     echo "== aerod check on the example vehicles ==" >&2
     build/release/server/aerod check tests/data/*.json
+    echo "== the Debian package, installed ==" >&2
+    bash scripts/test_package.sh
   fi
 done
