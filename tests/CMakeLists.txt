@@ -80,6 +80,12 @@ add_test(NAME check
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(check PROPERTIES TIMEOUT 120)
 
+# docs/ci-example.yml's steps, run with this aerod on a folder of designs.
+add_test(NAME ci_example
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_ci_example.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(ci_example PROPERTIES TIMEOUT 120)
+
 # Design-file import from the command line: every form, options, folders, hostile files.
 add_test(NAME import
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/import/test_import_cli.py
