@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """One version number, in one place: project(aerod VERSION ...) in
 CMakeLists.txt. `aerod --version`, GET /v1/version, openapi.yaml's
-info.version (and its /v1/version example) must all show it.
+info.version (and its /v1/version example) and CHANGELOG.md's newest
+release must all show it.
 
 usage: test_version.py AEROD REPO_ROOT CMAKE_PROJECT_VERSION"""
 import json
@@ -73,6 +74,12 @@ for name, ex in examples.items():
 check("openapi.yaml licence is the LICENSE's",
       api["info"]["license"].get("identifier") == "Apache-2.0" and
       "Apache License" in (ROOT / "LICENSE").read_text()[:200], api["info"]["license"])
+
+# CHANGELOG.md: the newest release section is this version (bump both).
+log = (ROOT / "CHANGELOG.md").read_text()
+releases = re.findall(r"^## \[(\d+\.\d+\.\d+)\] - \d{4}-\d{2}-\d{2}$", log, re.M)
+check("CHANGELOG.md has an Unreleased section", re.search(r"^## \[Unreleased\]$", log, re.M))
+check("CHANGELOG.md's newest release is the CMake version", releases[:1] == [VERSION], releases)
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
