@@ -86,6 +86,11 @@ add_test(NAME ci_example
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(ci_example PROPERTIES TIMEOUT 120)
 
+# The Dockerfile installs through scripts/deps.sh, whose runtime list is what aerod links.
+add_test(NAME dockerfile
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_dockerfile.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+
 # Design-file import from the command line: every form, options, folders, hostile files.
 add_test(NAME import
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/import/test_import_cli.py
