@@ -383,6 +383,8 @@ if root is not None:
     check("junit: failure type is the first reason", f.get("type") == "MARGIN_NEGATIVE", f.attrib)
     check("junit: system-out holds the report", "aerod check: 4 vehicles" in
           (s.find("system-out").text or ""))
+    check("junit: the report's exit status is the command's", "; exit status 2\n" in
+          (s.find("system-out").text or ""), (s.find("system-out").text or "")[-200:])
     # A warn vehicle passes, but its warnings are in its test case: the
     # verdict and one "warning" property per warning, and the same lines
     # (severity, code, pointer, message; the text report's) in its system-out,

@@ -60,7 +60,8 @@ void check_write_text(FILE *f, const check_item *items, size_t n, const check_op
                       int exit_status);
 void check_write_github(FILE *f, const check_item *items, size_t n, const check_options *o,
                         int exit_status);
-void check_write_junit(FILE *f, const check_item *items, size_t n, const check_options *o);
+void check_write_junit(FILE *f, const check_item *items, size_t n, const check_options *o,
+                       int exit_status);
 void check_write_json(FILE *f, const check_item *items, size_t n, const check_options *o,
                       int exit_status);
 

@@ -428,7 +428,7 @@ int aerod_check_main(int argc, char **argv)
     switch (o.format) {
     case CHECK_TEXT: check_write_text(stdout, items, n, &o, status); break;
     case CHECK_JSON: check_write_json(stdout, items, n, &o, status); break;
-    case CHECK_JUNIT: check_write_junit(stdout, items, n, &o); break;
+    case CHECK_JUNIT: check_write_junit(stdout, items, n, &o, status); break;
     case CHECK_GITHUB: check_write_github(stdout, items, n, &o, status); break;
     }
     if (fflush(stdout) != 0)

@@ -468,7 +468,8 @@ static void junit_outcome(FILE *f, const check_item *it, const check_options *o)
     fputs("</failure>\n", f);
 }
 
-void check_write_junit(FILE *f, const check_item *items, size_t n, const check_options *o)
+void check_write_junit(FILE *f, const check_item *items, size_t n, const check_options *o,
+                       int exit_status)
 {
     size_t failures = 0, errors = 0;
     double total = 0.0;
@@ -511,7 +512,7 @@ void check_write_junit(FILE *f, const check_item *items, size_t n, const check_o
     size_t len = 0;
     FILE *mem = open_memstream(&buf, &len);
     if (mem) {
-        check_write_text(mem, items, n, o, 0);
+        check_write_text(mem, items, n, o, exit_status);
         fclose(mem);
         if (buf)
             xml_escape(f, buf);
