@@ -34,6 +34,17 @@ target_compile_definitions(test_csv PRIVATE AEROD_DATA_DIR="${CMAKE_CURRENT_SOUR
 add_test(NAME cli_analyze
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:aerod>
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# One version: `aerod --version`, GET /v1/version and openapi.yaml against project(VERSION).
+add_test(NAME cli_version
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+# The man page and the bash completion against the binary's --help texts.
+add_test(NAME docs_manpage
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_manpage.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_completion.sh $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
 # `aerod render FILE --out DIR` into a temporary directory.
 add_test(NAME cli_render
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.py $<TARGET_FILE:aerod>
@@ -68,6 +79,17 @@ add_test(NAME check
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check/test_check.py $<TARGET_FILE:aerod>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(check PROPERTIES TIMEOUT 120)
+
+# docs/ci-example.yml's steps, run with this aerod on a folder of designs.
+add_test(NAME ci_example
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_ci_example.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(ci_example PROPERTIES TIMEOUT 120)
+
+# The Dockerfile installs through scripts/deps.sh, whose runtime list is what aerod links.
+add_test(NAME dockerfile
+  COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_dockerfile.py $<TARGET_FILE:aerod>
+          ${PROJECT_SOURCE_DIR})
 
 # Design-file import from the command line: every form, options, folders, hostile files.
 add_test(NAME import

@@ -30,7 +30,7 @@ static void usage(FILE *f)
           "  --config NAME              the designs' motor configuration (default: each one's)\n"
           "  --format text|json|junit|github  report format (default text)\n"
           "  --strict                  a warn verdict fails the check too\n"
-          "  --verbose                 text: list every note of the methods as well\n"
+          "  --verbose                 every note of the methods too (text, junit, github)\n"
           "  --min-margin CAL          minimum static margin, calibres (default 1.0, the paper's "
           "one calibre)\n"
           "  --recommended-margin CAL  replaces the suggested-margin table's value\n"
@@ -428,7 +428,7 @@ int aerod_check_main(int argc, char **argv)
     switch (o.format) {
     case CHECK_TEXT: check_write_text(stdout, items, n, &o, status); break;
     case CHECK_JSON: check_write_json(stdout, items, n, &o, status); break;
-    case CHECK_JUNIT: check_write_junit(stdout, items, n, &o); break;
+    case CHECK_JUNIT: check_write_junit(stdout, items, n, &o, status); break;
     case CHECK_GITHUB: check_write_github(stdout, items, n, &o, status); break;
     }
     if (fflush(stdout) != 0)
