@@ -1945,12 +1945,12 @@ paths:
                   value:
                     name: aerod
                     version: 0.1.0
-                    build: 2415873-dirty
+                    build: v0.1.0
                     methods:
                       barrowman: true
                       extended: true
-                      drag: false
-                      stability: false
+                      drag: true
+                      stability: true
         '400':
           $ref: '#/components/responses/BadTransferEncoding'
         '405':

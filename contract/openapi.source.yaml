@@ -2059,7 +2059,7 @@ paths:
               examples:
                 current:
                   summary: This build
-                  value: {"name": "aerod", "version": "0.1.0", "build": "2415873-dirty", "methods": {"barrowman": true, "extended": true, "drag": false, "stability": false}}
+                  value: {"name": "aerod", "version": "0.1.0", "build": "v0.1.0", "methods": {"barrowman": true, "extended": true, "drag": true, "stability": true}}
         '400':
           $ref: '#/components/responses/BadTransferEncoding'
         '405':
