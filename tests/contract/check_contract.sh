@@ -17,6 +17,9 @@
 #       version pinned in package.json; installed with `npm ci` when
 #       node_modules/.bin/redocly is missing) reports no error and no warning;
 #   (e) the reply examples of openapi.yaml are what aerod prints today.
+#   (d2) openapi-typescript types of openapi.yaml compile for a typed client;
+#   (d3) Prism as a validating proxy passes every README example and every
+#       tests/data request, and flags a deliberately broken schema;
 #   openapi.yaml is generated (scripts/bundle_openapi.py) from
 #   contract/openapi.source.yaml and schemas/; (d) checks it is fresh.
 #
@@ -109,7 +112,8 @@ fi
 REDOCLY="$ROOT/node_modules/.bin/redocly"
 OPENAPI_TS="$ROOT/node_modules/.bin/openapi-typescript"
 TSC="$ROOT/node_modules/.bin/tsc"
-if [ ! -x "$REDOCLY" ] || [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ]; then
+PRISM="$ROOT/node_modules/.bin/prism"
+if [ ! -x "$REDOCLY" ] || [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ] || [ ! -x "$PRISM" ]; then
     echo "node_modules/.bin: a tool is missing: npm ci"
     if ! npm ci --no-audit --no-fund >"$TMP/npm.log" 2>&1; then
         tail -n 20 "$TMP/npm.log"
@@ -152,6 +156,16 @@ else
     else
         pass "tsc rejects a request with units \"millimetres\""
     fi
+fi
+
+echo "== (d3) Prism as a validating proxy in front of aerod"
+if [ ! -x "$PRISM" ]; then
+    fail "prism is not installed and npm ci failed"
+elif "$PY" "$ROOT/tests/contract/prism_check.py" "$AEROD" "$ROOT" "$PRISM" >"$TMP/prism.log" 2>&1; then
+    pass "Prism: $(tail -n 1 "$TMP/prism.log") (README examples, tests/data on every POST route, the negative control)"
+else
+    grep -v '^PASS' "$TMP/prism.log" | tail -n 20
+    fail "Prism found violations (tests/contract/prism_check.py)"
 fi
 
 echo "== (e) openapi.yaml's reply examples are today's replies"
