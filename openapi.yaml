@@ -3336,21 +3336,23 @@ components:
           pattern: ^(/([^~/]|~[01])*)*$
         rule:
           $ref: '#/components/schemas/error_rule'
-      if:
-        properties:
-          code:
-            const: invalid_vehicle
-        required:
-        - code
-      then:
-        required:
-        - rule
-        properties:
-          rule:
-            $ref: '#/components/schemas/error_rule'
-      else:
-        properties:
-          rule: false
+      anyOf:
+      - allOf:
+        - &id001
+          properties:
+            code:
+              const: invalid_vehicle
+          required:
+          - code
+        - required:
+          - rule
+          properties:
+            rule:
+              $ref: '#/components/schemas/error_rule'
+      - allOf:
+        - not: *id001
+        - properties:
+            rule: false
     error_rule:
       description: 'For invalid_vehicle only (and always there): the physical rule broken.'
       type: string
@@ -3556,26 +3558,28 @@ components:
           $ref: '#/components/schemas/geometry_planform_area'
         planform_centroid:
           $ref: '#/components/schemas/geometry_planform_centroid'
-      if:
-        properties:
-          shape:
-            enum:
-            - secant_ogive
-            - parabolic
-            - power_series
-            - haack
-            - lv_haack
-        required:
-        - shape
-      then:
-        required:
-        - shape_parameter
-        properties:
-          shape_parameter:
-            type: number
-      else:
-        properties:
-          shape_parameter: false
+      anyOf:
+      - allOf:
+        - &id002
+          properties:
+            shape:
+              enum:
+              - secant_ogive
+              - parabolic
+              - power_series
+              - haack
+              - lv_haack
+          required:
+          - shape
+        - required:
+          - shape_parameter
+          properties:
+            shape_parameter:
+              type: number
+      - allOf:
+        - not: *id002
+        - properties:
+            shape_parameter: false
     geometry_planform_area:
       description: Side-view (planform) area, in the unit squared.
       type: number
@@ -4747,44 +4751,54 @@ components:
               description: Height above the body, in the length unit.
               $ref: '#/components/schemas/vehicle_positive_length'
       allOf:
-      - if:
-          properties:
-            units:
-              const: m
-        then:
-          $ref: '#/components/schemas/vehicle_limits_m'
-      - if:
-          properties:
-            units:
-              const: cm
-          required:
-          - units
-        then:
-          $ref: '#/components/schemas/vehicle_limits_cm'
-      - if:
-          properties:
-            units:
-              const: mm
-          required:
-          - units
-        then:
-          $ref: '#/components/schemas/vehicle_limits_mm'
-      - if:
-          properties:
-            units:
-              const: in
-          required:
-          - units
-        then:
-          $ref: '#/components/schemas/vehicle_limits_in'
-      - if:
-          properties:
-            units:
-              const: ft
-          required:
-          - units
-        then:
-          $ref: '#/components/schemas/vehicle_limits_ft'
+      - anyOf:
+        - allOf:
+          - &id003
+            properties:
+              units:
+                const: m
+          - $ref: '#/components/schemas/vehicle_limits_m'
+        - not: *id003
+      - anyOf:
+        - allOf:
+          - &id004
+            properties:
+              units:
+                const: cm
+            required:
+            - units
+          - $ref: '#/components/schemas/vehicle_limits_cm'
+        - not: *id004
+      - anyOf:
+        - allOf:
+          - &id005
+            properties:
+              units:
+                const: mm
+            required:
+            - units
+          - $ref: '#/components/schemas/vehicle_limits_mm'
+        - not: *id005
+      - anyOf:
+        - allOf:
+          - &id006
+            properties:
+              units:
+                const: in
+            required:
+            - units
+          - $ref: '#/components/schemas/vehicle_limits_in'
+        - not: *id006
+      - anyOf:
+        - allOf:
+          - &id007
+            properties:
+              units:
+                const: ft
+            required:
+            - units
+          - $ref: '#/components/schemas/vehicle_limits_ft'
+        - not: *id007
     vehicle_body_component:
       title: Body component
       description: 'A tube (one diameter) or a transition (a shoulder or a boat-tail: fore and aft diameters).
@@ -4888,59 +4902,65 @@ components:
           items:
             $ref: '#/components/schemas/vehicle_fin_point'
       allOf:
-      - if:
-          properties:
-            planform:
-              const: trapezoidal
-        then:
-          required:
-          - root_chord
-          - tip_chord
-          - span
-          properties:
-            root_chord:
-              exclusiveMinimum: 0
-            tip_chord:
-              minimum: 0
-            span:
-              exclusiveMinimum: 0
-            points: false
-      - if:
-          properties:
-            planform:
-              const: elliptical
-          required:
-          - planform
-        then:
-          required:
-          - root_chord
-          - span
-          properties:
-            root_chord:
-              exclusiveMinimum: 0
-            span:
-              exclusiveMinimum: 0
-            tip_chord: false
-            sweep_length: false
-            sweep_angle_deg: false
-            points: false
-      - if:
-          properties:
-            planform:
-              const: free_form
-          required:
-          - planform
-        then:
-          required:
-          - points
-          properties:
-            points:
-              minItems: 3
-            root_chord: false
-            tip_chord: false
-            span: false
-            sweep_length: false
-            sweep_angle_deg: false
+      - anyOf:
+        - allOf:
+          - &id008
+            properties:
+              planform:
+                const: trapezoidal
+          - required:
+            - root_chord
+            - tip_chord
+            - span
+            properties:
+              root_chord:
+                exclusiveMinimum: 0
+              tip_chord:
+                minimum: 0
+              span:
+                exclusiveMinimum: 0
+              points: false
+        - not: *id008
+      - anyOf:
+        - allOf:
+          - &id009
+            properties:
+              planform:
+                const: elliptical
+            required:
+            - planform
+          - required:
+            - root_chord
+            - span
+            properties:
+              root_chord:
+                exclusiveMinimum: 0
+              span:
+                exclusiveMinimum: 0
+              tip_chord: false
+              sweep_length: false
+              sweep_angle_deg: false
+              points: false
+        - not: *id009
+      - anyOf:
+        - allOf:
+          - &id010
+            properties:
+              planform:
+                const: free_form
+            required:
+            - planform
+          - required:
+            - points
+            properties:
+              points:
+                minItems: 3
+              root_chord: false
+              tip_chord: false
+              span: false
+              sweep_length: false
+              sweep_angle_deg: false
+        - not: *id010
       dependentSchemas:
         sweep_length:
           properties:
@@ -5283,66 +5303,76 @@ components:
           description: Base diameter of the nose.
           $ref: '#/components/schemas/vehicle_positive_length'
       allOf:
-      - if:
-          properties:
-            shape:
-              const: secant_ogive
-          required:
-          - shape
-        then:
-          required:
-          - shape_parameter
-          properties:
-            shape_parameter:
-              exclusiveMinimum: 0
-              maximum: 1000
-      - if:
-          properties:
-            shape:
-              const: parabolic
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0
-              maximum: 1
-      - if:
-          properties:
-            shape:
-              const: power_series
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0.001
-              maximum: 1
-      - if:
-          properties:
-            shape:
-              const: haack
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0
-              maximum: 0.6666666666666666
-      - if:
-          properties:
-            shape:
-              enum:
-              - conical
-              - tangent_ogive
-              - elliptical
-              - von_karman
-              - lv_haack
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter: false
+      - anyOf:
+        - allOf:
+          - &id011
+            properties:
+              shape:
+                const: secant_ogive
+            required:
+            - shape
+          - required:
+            - shape_parameter
+            properties:
+              shape_parameter:
+                exclusiveMinimum: 0
+                maximum: 1000
+        - not: *id011
+      - anyOf:
+        - allOf:
+          - &id012
+            properties:
+              shape:
+                const: parabolic
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0
+                maximum: 1
+        - not: *id012
+      - anyOf:
+        - allOf:
+          - &id013
+            properties:
+              shape:
+                const: power_series
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0.001
+                maximum: 1
+        - not: *id013
+      - anyOf:
+        - allOf:
+          - &id014
+            properties:
+              shape:
+                const: haack
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0
+                maximum: 0.6666666666666666
+        - not: *id014
+      - anyOf:
+        - allOf:
+          - &id015
+            properties:
+              shape:
+                enum:
+                - conical
+                - tangent_ogive
+                - elliptical
+                - von_karman
+                - lv_haack
+            required:
+            - shape
+          - properties:
+              shape_parameter: false
+        - not: *id015
     vehicle_positive_length:
       description: A length in the request's unit, greater than zero.
       type: number
@@ -5425,66 +5455,76 @@ components:
           description: 'Clip the shape (OpenRocket''s "clipped"): default false.'
           type: boolean
       allOf:
-      - if:
-          properties:
-            shape:
-              const: secant_ogive
-          required:
-          - shape
-        then:
-          required:
-          - shape_parameter
-          properties:
-            shape_parameter:
-              exclusiveMinimum: 0
-              maximum: 1000
-      - if:
-          properties:
-            shape:
-              const: parabolic
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0
-              maximum: 1
-      - if:
-          properties:
-            shape:
-              const: power_series
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0.001
-              maximum: 1
-      - if:
-          properties:
-            shape:
-              const: haack
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter:
-              minimum: 0
-              maximum: 0.6666666666666666
-      - if:
-          properties:
-            shape:
-              enum:
-              - conical
-              - tangent_ogive
-              - elliptical
-              - von_karman
-              - lv_haack
-          required:
-          - shape
-        then:
-          properties:
-            shape_parameter: false
+      - anyOf:
+        - allOf:
+          - &id016
+            properties:
+              shape:
+                const: secant_ogive
+            required:
+            - shape
+          - required:
+            - shape_parameter
+            properties:
+              shape_parameter:
+                exclusiveMinimum: 0
+                maximum: 1000
+        - not: *id016
+      - anyOf:
+        - allOf:
+          - &id017
+            properties:
+              shape:
+                const: parabolic
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0
+                maximum: 1
+        - not: *id017
+      - anyOf:
+        - allOf:
+          - &id018
+            properties:
+              shape:
+                const: power_series
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0.001
+                maximum: 1
+        - not: *id018
+      - anyOf:
+        - allOf:
+          - &id019
+            properties:
+              shape:
+                const: haack
+            required:
+            - shape
+          - properties:
+              shape_parameter:
+                minimum: 0
+                maximum: 0.6666666666666666
+        - not: *id019
+      - anyOf:
+        - allOf:
+          - &id020
+            properties:
+              shape:
+                enum:
+                - conical
+                - tangent_ogive
+                - elliptical
+                - von_karman
+                - lv_haack
+            required:
+            - shape
+          - properties:
+              shape_parameter: false
+        - not: *id020
       dependentRequired:
         shape_parameter:
         - shape

@@ -3,9 +3,12 @@
 extends:
   - recommended
 rules:
-  # Redocly resolves a $ref inside a schema file against that file's $id
-  # (https://aerod.example/schemas/...), which is a name, not a place it can
-  # fetch, so it cannot check the examples against schemas that reference
-  # each other. tests/contract/check_contract.sh checks every example of
-  # openapi.yaml against its schema with python3-jsonschema instead.
-  no-invalid-media-type-examples: off
+  # The recommended rule, with one option: by default it checks examples as
+  # if every object schema forbade properties it does not list, which is
+  # wrong for the schemas that only add limits to some properties of an
+  # object (vehicle.json's per-unit limits) and gives 57 false warnings.
+  # The schemas forbid unknown properties themselves (additionalProperties:
+  # false), so the examples are still checked against that.
+  no-invalid-media-type-examples:
+    severity: warn
+    allowAdditionalProperties: true

@@ -62,10 +62,28 @@ def tuple_to_items(node):
     node.setdefault("maxItems", len(prefix))
 
 
+def conditional_to_any_of(node):
+    """if/then/else -> anyOf [allOf [if, then], allOf [not if, else]]: the
+    same rule, in the form redocly's example check evaluates correctly (its
+    default allowAdditionalProperties: false misreads if/then/else)."""
+    cond = node.pop("if")
+    then, other = node.pop("then", {}), node.pop("else", {})
+    branches = [{"allOf": [cond, then] if then else [cond]},
+                {"allOf": [{"not": cond}, other]} if other else {"not": cond}]
+    if "anyOf" in node:
+        node.setdefault("allOf", []).append({"anyOf": node.pop("anyOf")})
+    if "allOf" in node:
+        node["allOf"].append({"anyOf": branches})
+    else:
+        node["anyOf"] = branches
+
+
 def rewrite(node, here):
     if isinstance(node, dict):
         if "prefixItems" in node:
             tuple_to_items(node)
+        if "if" in node:
+            conditional_to_any_of(node)
         for key in ("$id", "$schema"):
             node.pop(key, None)
         if isinstance(node.get("$ref"), str) and not node["$ref"].startswith("#/components/"):
