@@ -1003,7 +1003,7 @@ paths:
                         stops at 10 deg: the margin at the gust angle is not known (extend conditions.alpha_deg)'
                       pointer: /conditions/alpha_deg
                       alpha_deg: 11.3099
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
               examples:
@@ -1303,8 +1303,6 @@ paths:
                     - code: invalid_design
                       message: 'Sustainer/Body tube/warpdrive: unknown component type <warpdrive>'
                       pointer: ''
-        '404':
-          $ref: '#/components/responses/NotFound'
         '405':
           $ref: '#/components/responses/MethodNotAllowed'
         '413':
@@ -2021,7 +2019,7 @@ paths:
             Content-Security-Policy:
               $ref: '#/components/headers/Content-Security-Policy'
           content:
-            text/html:
+            text/html; charset=utf-8:
               schema:
                 type: string
               examples:

@@ -1108,7 +1108,7 @@ paths:
                         }
                       ]
                     }
-            text/csv:
+            'text/csv; charset=utf-8':
               schema:
                 type: string
               examples:
@@ -1385,8 +1385,6 @@ paths:
                         }
                       ]
                     }
-        '404':
-          $ref: '#/components/responses/NotFound'
         '405':
           $ref: '#/components/responses/MethodNotAllowed'
         '413':
@@ -2120,7 +2118,7 @@ paths:
             Content-Security-Policy:
               $ref: '#/components/headers/Content-Security-Policy'
           content:
-            text/html:
+            'text/html; charset=utf-8':
               schema:
                 type: string
               examples:

@@ -20,6 +20,8 @@
 #   (d2) openapi-typescript types of openapi.yaml compile for a typed client;
 #   (d3) Prism as a validating proxy passes every README example and every
 #       tests/data request, and flags a deliberately broken schema;
+#   (d4) Dredd: every operation once per documented status, 0 failing
+#       (tests/contract/dredd_hooks.js says why it skips what it skips);
 #   openapi.yaml is generated (scripts/bundle_openapi.py) from
 #   contract/openapi.source.yaml and schemas/; (d) checks it is fresh.
 #
@@ -113,7 +115,9 @@ REDOCLY="$ROOT/node_modules/.bin/redocly"
 OPENAPI_TS="$ROOT/node_modules/.bin/openapi-typescript"
 TSC="$ROOT/node_modules/.bin/tsc"
 PRISM="$ROOT/node_modules/.bin/prism"
-if [ ! -x "$REDOCLY" ] || [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ] || [ ! -x "$PRISM" ]; then
+DREDD="$ROOT/node_modules/.bin/dredd"
+if [ ! -x "$REDOCLY" ] || [ ! -x "$OPENAPI_TS" ] || [ ! -x "$TSC" ] || [ ! -x "$PRISM" ] ||
+   [ ! -x "$DREDD" ]; then
     echo "node_modules/.bin: a tool is missing: npm ci"
     if ! npm ci --no-audit --no-fund >"$TMP/npm.log" 2>&1; then
         tail -n 20 "$TMP/npm.log"
@@ -166,6 +170,16 @@ elif "$PY" "$ROOT/tests/contract/prism_check.py" "$AEROD" "$ROOT" "$PRISM" >"$TM
 else
     grep -v '^PASS' "$TMP/prism.log" | tail -n 20
     fail "Prism found violations (tests/contract/prism_check.py)"
+fi
+
+echo "== (d4) Dredd against aerod"
+if [ ! -x "$DREDD" ]; then
+    fail "dredd is not installed and npm ci failed"
+elif bash "$ROOT/tests/contract/dredd_check.sh" "$AEROD" "$DREDD" >"$TMP/dredd.log" 2>&1; then
+    pass "Dredd: $(head -n 1 "$TMP/dredd.log") (skips, each with its reason: $(tail -n +2 "$TMP/dredd.log" | sed 's/^ *//' | tr '\n' ';'))"
+else
+    tail -n 40 "$TMP/dredd.log"
+    fail "Dredd found failures (tests/contract/dredd_check.sh)"
 fi
 
 echo "== (e) openapi.yaml's reply examples are today's replies"
