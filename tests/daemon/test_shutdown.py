@@ -1,4 +1,5 @@
-"""SIGTERM/SIGINT: stop accepting, finish what is in flight, exit 0."""
+"""SIGTERM/SIGINT: stop accepting, finish what is in flight, exit 0.
+SIGHUP: logged and ignored, nothing cut."""
 
 import os
 import signal
@@ -84,7 +85,32 @@ def test_second_signal_stops_at_once(ctx):
         d.kill()
 
 
+def test_sighup_ignored(ctx):
+    """SIGHUP (a closed terminal, a log rotator) neither stops the daemon nor
+    cuts a request in flight; it says so in the log."""
+    with open(os.path.join(ctx.data_dir, "alpha3.json"), "rb") as f:
+        body = f.read()
+    d = Daemon(ctx.binary, [])
+    try:
+        s = connect(d.port)
+        with s:
+            s.sendall(b"POST /v1/analyze HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                      b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n" % len(body))
+            s.sendall(body[:len(body) // 2])
+            time.sleep(0.2)
+            d.proc.send_signal(signal.SIGHUP)
+            assert d.wait_line(lambda l: "SIGHUP ignored" in l, 3), d.lines[-3:]
+            s.sendall(body[len(body) // 2:])
+            r = read_reply(s, "POST", "/v1/analyze")
+        assert r is not None and r.status == 200, r and (r.status, r.body[:200])
+        assert r.header("Connection") != "close", dict(r.headers)
+        assert d.proc.poll() is None, "the daemon stopped on SIGHUP"
+        assert d.stop() == 0
+    finally:
+        d.kill()
+
+
 def tests(ctx):
     return [(f.__name__, f) for f in (
         test_sigterm_drains_slow_request, test_sigint_idle, test_drain_is_bounded,
-        test_second_signal_stops_at_once)]
+        test_second_signal_stops_at_once, test_sighup_ignored)]

@@ -1,5 +1,6 @@
 /* `aerod serve`: starts libmicrohttpd with the configured limits, waits for
- * SIGTERM/SIGINT, then drains in-flight requests and stops. */
+ * SIGTERM/SIGINT, then drains in-flight requests and stops; SIGHUP is
+ * logged and ignored. */
 #define _POSIX_C_SOURCE 200809L
 #include "http/serve.h"
 
@@ -90,12 +91,16 @@ int aerod_serve_main(int argc, char **argv)
     case AEROD_HTTP_CONFIG_ERROR: return 2;
     }
 
-    /* Blocked before MHD starts its threads, so only sigwait sees them. */
-    sigset_t stop;
+    /* Blocked before MHD starts its threads, so only sigwait sees them.
+     * SIGHUP (a closed terminal, or a log rotator's "reopen") is waited
+     * for too, and ignored: the log is stderr, which aerod does not own. */
+    sigset_t stop, waited;
     sigemptyset(&stop);
     sigaddset(&stop, SIGTERM);
     sigaddset(&stop, SIGINT);
-    int err = pthread_sigmask(SIG_BLOCK, &stop, NULL);
+    waited = stop;
+    sigaddset(&waited, SIGHUP);
+    int err = pthread_sigmask(SIG_BLOCK, &waited, NULL);
     if (err != 0) {
         fprintf(stderr, "aerod serve: cannot block signals: %s\n", strerror(err));
         return 1;
@@ -119,8 +124,9 @@ int aerod_serve_main(int argc, char **argv)
     print_address(&cfg, "listening on", info != NULL ? info->port : (unsigned)cfg.port);
 
     int sig = 0;
-    while (sigwait(&stop, &sig) != 0)
-        ;
+    while (sigwait(&waited, &sig) != 0 || sig == SIGHUP)
+        if (sig == SIGHUP && !cfg.quiet)
+            aerod_http_log_line("aerod: SIGHUP ignored (the log is stderr; SIGTERM stops)");
     atomic_store(&srv.stopping, true);
     /* With a thread pool the quiesced socket must stay open until
      * MHD_stop_daemon (the MHD manual); shutting it down now makes the
