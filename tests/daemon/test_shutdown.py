@@ -11,18 +11,25 @@ from harness import Daemon, connect, read_reply
 DRAINING = "aerod: SIGTERM: draining 1 requests"
 
 
+def half_sent(ctx, d):
+    """A connection holding an analyze request with half its body sent, and
+    the other half to send."""
+    with open(os.path.join(ctx.data_dir, "alpha3.json"), "rb") as f:
+        body = f.read()
+    s = connect(d.port)
+    s.sendall(b"POST /v1/analyze HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+              b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n" % len(body))
+    s.sendall(body[:len(body) // 2])
+    return s, body[len(body) // 2:]
+
+
 def test_sigterm_drains_slow_request(ctx):
     """Half a body is in when SIGTERM arrives: the request still gets its
     whole answer, new connections are refused, and the exit status is 0."""
-    with open(os.path.join(ctx.data_dir, "alpha3.json"), "rb") as f:
-        body = f.read()
     d = Daemon(ctx.binary, [])
     try:
-        s = connect(d.port)
+        s, rest = half_sent(ctx, d)
         with s:
-            s.sendall(b"POST /v1/analyze HTTP/1.1\r\nHost: 127.0.0.1\r\n"
-                      b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n" % len(body))
-            s.sendall(body[:len(body) // 2])
             time.sleep(0.3)
             d.proc.send_signal(signal.SIGTERM)
             assert d.wait_line(lambda l: l == DRAINING, 3), d.lines[-3:]
@@ -31,7 +38,7 @@ def test_sigterm_drains_slow_request(ctx):
                 raise AssertionError("a new connection was accepted while draining")
             except ConnectionRefusedError:
                 pass
-            s.sendall(body[len(body) // 2:])
+            s.sendall(rest)
             r = read_reply(s, "POST", "/v1/analyze")
         assert r is not None and r.status == 200, r and (r.status, r.body[:200])
         assert r.header("Connection") == "close", dict(r.headers)
@@ -88,19 +95,14 @@ def test_second_signal_stops_at_once(ctx):
 def test_sighup_ignored(ctx):
     """SIGHUP (a closed terminal, a log rotator) neither stops the daemon nor
     cuts a request in flight; it says so in the log."""
-    with open(os.path.join(ctx.data_dir, "alpha3.json"), "rb") as f:
-        body = f.read()
     d = Daemon(ctx.binary, [])
     try:
-        s = connect(d.port)
+        s, rest = half_sent(ctx, d)
         with s:
-            s.sendall(b"POST /v1/analyze HTTP/1.1\r\nHost: 127.0.0.1\r\n"
-                      b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n" % len(body))
-            s.sendall(body[:len(body) // 2])
             time.sleep(0.2)
             d.proc.send_signal(signal.SIGHUP)
             assert d.wait_line(lambda l: "SIGHUP ignored" in l, 3), d.lines[-3:]
-            s.sendall(body[len(body) // 2:])
+            s.sendall(rest)
             r = read_reply(s, "POST", "/v1/analyze")
         assert r is not None and r.status == 200, r and (r.status, r.body[:200])
         assert r.header("Connection") != "close", dict(r.headers)
