@@ -21,16 +21,8 @@ AEROD = sys.argv[1]
 ROOT = pathlib.Path(sys.argv[2])
 DATA = ROOT / "tests" / "check" / "data"
 EXAMPLES = sorted((ROOT / "tests" / "data").glob("*.json"))
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}"[:2000])
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 def run(*args, stdin=None, env=None):
@@ -564,5 +556,4 @@ finally:
     code = daemon.wait(timeout=15)
     check("daemon exits 0", code == 0, code)
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

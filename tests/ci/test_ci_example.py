@@ -27,16 +27,8 @@ from test_import_cli import ENG  # noqa: E402  (the import tests' made-up T10 mo
 AEROD = pathlib.Path(sys.argv[1]).resolve()
 ROOT = pathlib.Path(sys.argv[2])
 WF_PATH = ROOT / "docs" / "ci-example.yml"
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}"[:3000])
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 text = WF_PATH.read_text()
@@ -203,5 +195,4 @@ check("workflow runtime packages are deps.sh's runtime libraries",
       {p.removesuffix("t64") for p in installed("Runtime libraries")} ==
       runtime - {"ca-certificates", "curl"}, (installed("Runtime libraries"), runtime))
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

@@ -16,16 +16,8 @@ import sys
 
 AEROD = sys.argv[1]
 ROOT = pathlib.Path(sys.argv[2])
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}"[:3000])
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 deps = (ROOT / "scripts" / "deps.sh").read_text()
@@ -110,5 +102,4 @@ for pkg in sorted(linked):
            "libzip4": "libzip-dev", "zlib1g": "zlib1g-dev", "libxml2": "libxml2-dev"}.get(pkg)
     check(f"deps.sh build has the development package of {pkg}", dev in build, (dev, build))
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

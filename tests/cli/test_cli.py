@@ -9,16 +9,8 @@ import sys
 
 AEROD = sys.argv[1]
 DATA = pathlib.Path(sys.argv[2])
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}")
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 def run(*args, stdin=None):
@@ -197,5 +189,4 @@ rc, out, _ = run("analyze", "-", "--format", "csv", stdin=b"{not json")
 check("csv of bad json is the JSON error", rc == 2
       and json.loads(out)["error"]["code"] == "invalid_json")
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

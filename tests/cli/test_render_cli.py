@@ -14,16 +14,8 @@ AEROD = sys.argv[1]
 DATA = pathlib.Path(sys.argv[2])
 DESIGNS = pathlib.Path(sys.argv[3])
 SVG = "{http://www.w3.org/2000/svg}"
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}")
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 def run(*args, stdin=None):
@@ -85,5 +77,4 @@ check("no --out exit 2", rc == 2 and b"--out" in err, (rc, err))
 rc, _, err = run("render", str(DATA / "alpha3.json"), "--out", "/nonexistent/aerod-render")
 check("unwritable --out exit 2", rc == 2, (rc, err))
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

@@ -17,16 +17,8 @@ import yaml
 AEROD = sys.argv[1]
 ROOT = pathlib.Path(sys.argv[2])
 VERSION = sys.argv[3]
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}"[:2000])
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 check("CMake version is X.Y.Z", re.fullmatch(r"\d+\.\d+\.\d+", VERSION), VERSION)
@@ -81,5 +73,4 @@ releases = re.findall(r"^## \[(\d+\.\d+\.\d+)\] - \d{4}-\d{2}-\d{2}$", log, re.M
 check("CHANGELOG.md has an Unreleased section", re.search(r"^## \[Unreleased\]$", log, re.M))
 check("CHANGELOG.md's newest release is the CMake version", releases[:1] == [VERSION], releases)
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

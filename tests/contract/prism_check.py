@@ -27,17 +27,12 @@ EXAMPLE = re.compile(r"<!-- example: status=(\d+) -->\s*```sh\n(.*?)\n```", re.S
 START_SECONDS = 60
 ROUTES = ("/v1/analyze", "/v1/analyze?include=summary,at_mach&min_severity=info",
           "/v1/validate", "/v1/check", "/v1/render")
-passed = failed = 0
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check as tally_check, finish  # noqa: E402
 
 
 def check(what, ok, detail=""):
-    global passed, failed
-    if ok:
-        passed += 1
-        print("PASS " + what)
-    else:
-        failed += 1
-        print("FAIL %s %s" % (what, detail))
+    tally_check(what, ok, detail, show_passes=True)
 
 
 def free_port():
@@ -142,9 +137,8 @@ def main():
                 p.wait()
         daemon.terminate()
         daemon.wait(timeout=15)
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -15,16 +15,8 @@ import sys
 AEROD = sys.argv[1]
 ROOT = pathlib.Path(sys.argv[2])
 PAGE = ROOT / "docs" / "aerod.1"
-passed = failed = 0
-
-
-def check(name, cond, detail=""):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name} {detail}"[:2000])
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from tally import check, finish  # noqa: E402
 
 
 def helptext(*args):
@@ -70,5 +62,4 @@ if shutil.which("groff"):
 else:
     print("groff not installed: roff warnings not checked")
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+finish()
