@@ -22,7 +22,7 @@ info:
 
     Conventions: positions are measured from the nose tip, aft positive, in
 
-    the request''s length unit (`vehicle.units`, default m), which the reply
+    the request''s length unit (`vehicle.units`, required), which the reply
 
     echoes as `units`; areas in that unit squared and volumes in it cubed;
 
@@ -4659,15 +4659,19 @@ components:
       title: Vehicle
       description: 'A fin-stabilised rocket as the request describes it: a nose, then body components
         (tubes and transitions) from nose to tail, contiguous, and one or more trapezoidal fin sets; optionally
-        mass properties and a surface finish. Every length is in the unit named by `units` (default m)
-        and every position is measured from the nose tip, aft positive. Unknown keys are an error (`unknown_field`).
-        Each length is at most 10 km (1e4 m) in magnitude and a roughness at most 1 cm, expressed in the
-        declared unit (the limits_* definitions, chosen by `units`). The daemon''s own rules (diameters
-        matching from one component to the next, fins on the body and not on the nose, CG inside the vehicle,
-        secant-ogive parameter at least R/L) are checked on top of it (`invalid_vehicle` errors).'
+        mass properties and a surface finish. Every length is in the unit named by `units`, which is required
+        (`missing_field` without it: a length without its unit is a guess), and every position is measured
+        from the nose tip, aft positive. Unknown keys are an error (`unknown_field`). Each length is at
+        most 10 km (1e4 m) in magnitude and a roughness at most 1 cm, expressed in the declared unit (the
+        limits_* definitions, chosen by `units`); with `units` absent or not one of its values, only that
+        error is reported for the unit, and no length is judged against a limit. The daemon''s own rules
+        (diameters matching from one component to the next, fins on the body and not on the nose, CG inside
+        the vehicle, secant-ogive parameter at least R/L) are checked on top of it (`invalid_vehicle`
+        errors).'
       type: object
       additionalProperties: false
       required:
+      - units
       - nose
       - body
       properties:
@@ -4755,6 +4759,8 @@ components:
             properties:
               units:
                 const: m
+            required:
+            - units
           - $ref: '#/components/schemas/vehicle_limits_m'
         - not: *id003
       - anyOf:
@@ -5547,7 +5553,7 @@ components:
     vehicle_units:
       title: Length unit
       description: The length unit of the request and of every length, area (unit squared) and volume
-        (unit cubed) in the reply. Default m.
+        (unit cubed) in the reply. Required.
       type: string
       enum:
       - m

@@ -13,7 +13,7 @@ info:
     error).
 
     Conventions: positions are measured from the nose tip, aft positive, in
-    the request's length unit (`vehicle.units`, default m), which the reply
+    the request's length unit (`vehicle.units`, required), which the reply
     echoes as `units`; areas in that unit squared and volumes in it cubed;
     coefficients on the reference area pi d^2/4 and reference length d;
     CN_alpha per radian; angles in degrees; static margins in calibres

@@ -21,7 +21,9 @@ Needs python3-jsonschema (Debian 12: 4.10), so run it with /usr/bin/python3.
       and `AEROD analyze -` (exit 0, replies valid against their schemas);
       each invalid one is rejected by request.json and by both (exit 2, an
       error reply valid against error.json naming the case's code, pointer
-      and rule)
+      and rule; and, when the case gives them, its number of errors and a
+      text of the first error's message); a valid case's `warnings`
+      ([code, pointer] pairs) must be among the analyze reply's warnings
 
 Every command prints one line per check, "PASS what" or "FAIL what: why";
 the exit status is 0 unless the command itself could not run (2: usage).
@@ -156,6 +158,11 @@ def cases(docs, store, root, aerod, cases_path):
                 why = "exit status %d: %s" % (status, json.dumps(reply)[:300])
             if why is None:
                 why = first_error(v[route + "-response.json"], reply)
+            if why is None and route == "analyze":
+                got = [[w["code"], w["pointer"]] for w in reply.get("warnings", [])]
+                missing = [w for w in case.get("warnings", []) if w not in got]
+                if missing:
+                    why = "warnings %s missing (got %s)" % (missing, got)
             print(("FAIL %s: %s" % (label, why)) if why else "PASS " + label)
     for case in fixture["invalid"]:
         name = case["name"]
@@ -174,6 +181,13 @@ def cases(docs, store, root, aerod, cases_path):
                 want = (case["code"], case["pointer"], case.get("rule"))
                 if got != want:
                     why = "first error %s at %r (rule %s), wanted %s at %r (rule %s)" % (got + want)
+                elif "errors" in case and len(reply["errors"]) != case["errors"]:
+                    why = "%d errors, wanted %d: %s" % (
+                        len(reply["errors"]), case["errors"],
+                        [(e["code"], e["pointer"]) for e in reply["errors"]])
+                elif case.get("message_contains", "") not in reply["error"]["message"]:
+                    why = "message %r lacks %r" % (reply["error"]["message"],
+                                                   case["message_contains"])
             print(("FAIL %s: %s" % (label, why)) if why else "PASS " + label)
 
 

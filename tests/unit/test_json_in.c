@@ -63,13 +63,15 @@ static void minimal_vehicle_in_mm(void **state)
 static void body_alone(void **state)
 {
     (void)state;
-    assert_true(accept("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, "
-                       "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
-                       "\"diameter\": 0.1}]}}"));
+    assert_true(
+        accept("{\"vehicle\": {\"units\": \"m\", \"nose\": {\"shape\": \"conical\", \"length\": 1, "
+               "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
+               "\"diameter\": 0.1}]}}"));
     assert_int_equal(REQ.c.vehicle.n_fin_sets, 0);
-    assert_true(accept("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, "
-                       "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
-                       "\"diameter\": 0.1}], \"fin_sets\": []}}"));
+    assert_true(
+        accept("{\"vehicle\": {\"units\": \"m\", \"nose\": {\"shape\": \"conical\", \"length\": 1, "
+               "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
+               "\"diameter\": 0.1}], \"fin_sets\": []}}"));
 }
 
 static void units_convert(void **state)
@@ -86,15 +88,58 @@ static void units_convert(void **state)
     assert_rel(REQ.c.vehicle.fin_sets[0].sweep, PI / 6.0, 1e-12);
 }
 
+/* The contract vehicle in millimetres under another units value, with its
+ * fittings in millimetres too: figures that break the metre limits of a
+ * roughness (0.01 m), a launch lug (10 m long, 1 m across) and a rail button
+ * (0.2 m) when read as metres. */
+#define MM_FITTINGS(units, count)                                                             \
+    "{\"vehicle\": {" units "\"nose\": {\"shape\": \"tangent_ogive\", \"length\": 70, "         \
+    "\"diameter\": 24}, \"body\": [{\"type\": \"tube\", \"length\": 230, \"diameter\": 24}], "  \
+    "\"fin_sets\": [{\"count\": 3, \"root_chord\": 50, \"tip_chord\": 30, \"span\": 50, "       \
+    "\"position\": 250}], \"surface\": {\"roughness\": 0.05}, \"launch_lug\": {\"length\": 30, " \
+    "\"outer_diameter\": 5}, \"rail_buttons\": {\"count\": " count ", \"diameter\": 10, "       \
+    "\"height\": 8}}}"
+
+/* vehicle.units is required; absent or not a unit, its error is the only
+ * one about the lengths: no metre limit is applied to figures whose unit is
+ * not known. Limits that do not depend on the unit are still reported. */
+static void units_required(void **state)
+{
+    (void)state;
+    assert_true(parse(MM_FITTINGS("\"units\": \"mm\", ", "2")));
+    /* the same figures in metres break five limits: the check is live */
+    assert_false(accept(MM_FITTINGS("\"units\": \"m\", ", "2")));
+    assert_int_equal(ERRS.total, 5);
+    assert_string_equal(ERRS.e[0].code, "out_of_range");
+
+    assert_false(parse(MM_FITTINGS("", "2")));
+    assert_int_equal(ERRS.total, 1);
+    assert_string_equal(ERRS.e[0].code, "missing_field");
+    assert_string_equal(ERRS.e[0].pointer, "/vehicle/units");
+    assert_non_null(strstr(ERRS.e[0].message, "one of m, cm, mm, in, ft"));
+
+    assert_false(parse(MM_FITTINGS("\"units\": \"millimetres\", ", "2")));
+    assert_int_equal(ERRS.total, 1);
+    assert_string_equal(ERRS.e[0].code, "invalid_value");
+    assert_string_equal(ERRS.e[0].pointer, "/vehicle/units");
+
+    /* a count's limit is no length's: still judged */
+    assert_false(parse(MM_FITTINGS("\"units\": \"millimetres\", ", "17")));
+    assert_int_equal(ERRS.total, 2);
+    assert_string_equal(ERRS.e[1].code, "out_of_range");
+    assert_string_equal(ERRS.e[1].pointer, "/vehicle/rail_buttons/count");
+}
+
 static void conditions_ranges_and_lists(void **state)
 {
     (void)state;
-    assert_true(parse("{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, "
-                      "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
-                      "\"diameter\": 0.1}], \"fin_sets\": [{\"count\": 4, \"root_chord\": 0.2, "
-                      "\"tip_chord\": 0.1, \"span\": 0.1, \"position\": 2.7}]}, "
-                      "\"conditions\": {\"mach\": {\"from\": 0.1, \"to\": 2.0, \"step\": 0.1}, "
-                      "\"alpha_deg\": [0, 2, 4], \"altitude\": 1000, \"power\": \"on\"}}"));
+    assert_true(
+        parse("{\"vehicle\": {\"units\": \"m\", \"nose\": {\"shape\": \"conical\", \"length\": 1, "
+              "\"diameter\": 0.1}, \"body\": [{\"type\": \"tube\", \"length\": 2, "
+              "\"diameter\": 0.1}], \"fin_sets\": [{\"count\": 4, \"root_chord\": 0.2, "
+              "\"tip_chord\": 0.1, \"span\": 0.1, \"position\": 2.7}]}, "
+              "\"conditions\": {\"mach\": {\"from\": 0.1, \"to\": 2.0, \"step\": 0.1}, "
+              "\"alpha_deg\": [0, 2, 4], \"altitude\": 1000, \"power\": \"on\"}}"));
     assert_int_equal(REQ.c.conditions.n_mach, 20);
     assert_rel(REQ.c.conditions.mach[19], 2.0, 1e-12);
     assert_int_equal(REQ.c.conditions.n_alpha, 3);
@@ -128,11 +173,11 @@ static void strictness(void **state)
     expect_error("{\"vehicle\": 1, \"x~/y\": 2}", "unknown_field", "/x~0~1y");
     expect_error(VEHICLE("", "", ", \"mass\": {\"cg\": 175.5, \"cg\": 1}"), "duplicate_key",
                  "/vehicle/mass/cg");
-    expect_error(
-        "{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, \"diameter\": 1}, "
-        "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 1, "
-        "\"aft_diameter\": 1}], \"fin_sets\": []}}",
-        "unknown_field", "/vehicle/body/0/aft_diameter");
+    expect_error("{\"vehicle\": {\"units\": \"m\", \"nose\": {\"shape\": \"conical\", \"length\": "
+                 "1, \"diameter\": 1}, "
+                 "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 1, "
+                 "\"aft_diameter\": 1}], \"fin_sets\": []}}",
+                 "unknown_field", "/vehicle/body/0/aft_diameter");
 }
 
 static void lexical(void **state)
@@ -164,12 +209,12 @@ static void physics_errors_point_at_fields(void **state)
                  "/vehicle/mass/cg");
     assert_non_null(strstr(ERRS.e[0].message, "400 mm"));
     assert_string_equal(ERRS.e[0].rule, "outside_vehicle");
-    expect_error(
-        "{\"vehicle\": {\"nose\": {\"shape\": \"conical\", \"length\": 1, \"diameter\": 1}, "
-        "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 2}], "
-        "\"fin_sets\": [{\"count\": 4, \"root_chord\": 0.5, \"tip_chord\": 0.2, "
-        "\"span\": 0.5, \"position\": 1.6}]}}",
-        "invalid_vehicle", "/vehicle/body/0/diameter");
+    expect_error("{\"vehicle\": {\"units\": \"m\", \"nose\": {\"shape\": \"conical\", \"length\": "
+                 "1, \"diameter\": 1}, "
+                 "\"body\": [{\"type\": \"tube\", \"length\": 1, \"diameter\": 2}], "
+                 "\"fin_sets\": [{\"count\": 4, \"root_chord\": 0.5, \"tip_chord\": 0.2, "
+                 "\"span\": 0.5, \"position\": 1.6}]}}",
+                 "invalid_vehicle", "/vehicle/body/0/diameter");
 }
 
 static void sweep_limits(void **state)
@@ -302,6 +347,7 @@ int main(void)
         cmocka_unit_test(minimal_vehicle_in_mm),
         cmocka_unit_test(body_alone),
         cmocka_unit_test(units_convert),
+        cmocka_unit_test(units_required),
         cmocka_unit_test(conditions_ranges_and_lists),
         cmocka_unit_test(strictness),
         cmocka_unit_test(lexical),

@@ -4,6 +4,7 @@
 #ifndef AEROD_REQUEST_H
 #define AEROD_REQUEST_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include "aero/case.h"
 #include "api/api.h"
@@ -15,7 +16,8 @@
 
 typedef struct {
     aero_case c;
-    const aerod_unit *unit;
+    const aerod_unit *unit;           /* the request's; metres when has_unit is false */
+    bool has_unit;                    /* vehicle.units was given and valid */
     char name[AEROD_MAX_NAME + 1];
     aerod_view view;                  /* "include" and "min_severity" */
     double mach[AEROD_MAX_POINTS];    /* c.conditions.mach points here */

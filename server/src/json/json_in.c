@@ -315,10 +315,20 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
     const char *name;
     if (walk_string(w, f[0], "name", false, AEROD_MAX_NAME, &name))
         snprintf(r->name, sizeof r->name, "%s", name);
+    /* Every length is in units, which must be given: a length without its
+     * unit is a guess. Absent or invalid, the lengths are still read (in
+     * metres) for their shape and type, but not judged against the limits
+     * of a unit (has_unit). */
     size_t unit;
     r->unit = aerod_unit_default();
-    if (walk_enum(w, f[1], "units", false, UNITS, N(UNITS), &unit))
+    if (!f[1]) {
+        size_t saved = walk_push_key(w, "units");
+        walk_error(w, "missing_field", AEROD_MSG_UNITS_REQUIRED);
+        walk_pop(w, saved);
+    } else if (walk_enum(w, f[1], "units", true, UNITS, N(UNITS), &unit)) {
         r->unit = aerod_unit_find(UNITS[unit]);
+        r->has_unit = true;
+    }
     const aerod_unit *u = r->unit;
     v->has_reference_diameter = aerod_read_length(w, f[2], "reference_diameter", false, u,
                                                   &v->reference_diameter);
@@ -524,14 +534,18 @@ static void read_flight(walk *w, const cJSON *obj, aerod_request *r)
 }
 
 /* With shape or type errors the core cannot take the case, but the limits of
- * what was read are still worth reporting in the same reply. */
+ * what was read are still worth reporting in the same reply. Without a valid
+ * unit a length's limit cannot be judged (a millimetre figure read as metres
+ * breaks the metre limits): those are left out, the unit's own error says
+ * what to fix. */
 static void limit_errors(const aerod_request *req, aerod_errors *errs)
 {
     aero_diag store[AEROD_MAX_ERRORS];
     aero_diags sink = aero_diags_over(store, AEROD_MAX_ERRORS);
     aero_case_check_limits(&req->c, &sink);
     for (size_t i = 0; i < sink.n; ++i)
-        aerod_diag_error(&store[i], req->unit, errs);
+        if (req->has_unit || !aerod_diag_unit_dependent(&store[i]))
+            aerod_diag_error(&store[i], req->unit, errs);
     errs->total += sink.dropped;
 }
 

@@ -288,6 +288,12 @@ void aerod_validation_message(const aero_diag *d, const aerod_unit *u, char *buf
     }
 }
 
+bool aerod_diag_unit_dependent(const aero_diag *d)
+{
+    return d->code == AERO_D_LIMIT && path_quantity(d->at) != AEROD_Q_PLAIN &&
+           path_quantity(d->at) != AEROD_Q_ANGLE;
+}
+
 void aerod_diag_error(const aero_diag *d, const aerod_unit *u, aerod_errors *errs)
 {
     char ptr[AEROD_POINTER_MAX], msg[384];

@@ -3,6 +3,7 @@
 #ifndef AEROD_DIAG_TEXT_H
 #define AEROD_DIAG_TEXT_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include "aero/diag.h"
 #include "aero/extended.h"
@@ -26,6 +27,10 @@ void aerod_diag_pointer(const aero_diag *d, char *buf, size_t cap);
 void aerod_diag_message(const aero_diag *d, const aerod_text_ctx *ctx, char *buf, size_t cap);
 /* A validation diagnostic's sentence: the rule, the value and its limit. */
 void aerod_validation_message(const aero_diag *d, const aerod_unit *u, char *buf, size_t cap);
+/* Whether a validation diagnostic depends on the request's length unit: a
+ * length against a limit in metres (not a sign, nor a comparison of two
+ * lengths). */
+bool aerod_diag_unit_dependent(const aero_diag *d);
 /* A validation diagnostic as an error of the error document. */
 void aerod_diag_error(const aero_diag *d, const aerod_unit *u, aerod_errors *errs);
 
