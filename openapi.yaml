@@ -3888,7 +3888,8 @@ components:
       description: The body of POST /v1/analyze, POST /v1/validate and POST /v1/check, and the file `aerod
         analyze FILE` / `aerod validate FILE` reads. Keys are case-sensitive; unknown keys (`unknown_field`)
         and duplicate keys (`duplicate_key`) are errors, so a typo cannot pass silently. Numbers must
-        be finite.
+        be finite. A vehicle sent without its wrapper (its fields, such as `nose` or `body`, at the top
+        level) gets the one error `missing_field` at `/vehicle`, saying so.
       type: object
       additionalProperties: false
       required:

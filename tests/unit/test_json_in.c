@@ -130,6 +130,26 @@ static void units_required(void **state)
     assert_string_equal(ERRS.e[1].pointer, "/vehicle/rail_buttons/count");
 }
 
+/* A vehicle sent as the request itself: one error, that it must be wrapped,
+ * and not an unknown_field for each of its fields first. */
+static void bare_vehicle(void **state)
+{
+    (void)state;
+    assert_false(parse("{\"units\": \"mm\", \"nose\": {\"shape\": \"conical\", \"length\": 70, "
+                       "\"diameter\": 24}, \"body\": [{\"type\": \"tube\", \"length\": 230, "
+                       "\"diameter\": 24}], \"fin_sets\": [], \"conditions\": {}}"));
+    assert_int_equal(ERRS.total, 1);
+    assert_string_equal(ERRS.e[0].code, "missing_field");
+    assert_string_equal(ERRS.e[0].pointer, "/vehicle");
+    assert_non_null(strstr(ERRS.e[0].message, "wrapped in {\"vehicle\": ...}"));
+    /* without any vehicle field it is an unknown key and a missing vehicle */
+    assert_false(parse("{\"rocket\": {}}"));
+    assert_int_equal(ERRS.total, 2);
+    assert_string_equal(ERRS.e[0].code, "unknown_field");
+    assert_string_equal(ERRS.e[1].pointer, "/vehicle");
+    assert_null(strstr(ERRS.e[1].message, "wrapped"));
+}
+
 static void conditions_ranges_and_lists(void **state)
 {
     (void)state;
@@ -348,6 +368,7 @@ int main(void)
         cmocka_unit_test(body_alone),
         cmocka_unit_test(units_convert),
         cmocka_unit_test(units_required),
+        cmocka_unit_test(bare_vehicle),
         cmocka_unit_test(conditions_ranges_and_lists),
         cmocka_unit_test(strictness),
         cmocka_unit_test(lexical),

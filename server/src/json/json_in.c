@@ -301,14 +301,17 @@ static void rd_fins(walk *w, const cJSON *o, const aerod_unit *u, void *it)
         }                                           \
     } while (0)
 
+/* The vehicle's fields, in the order read_vehicle reads them. */
+static const char *const VEHICLE_KEYS[] = {
+    "name", "units",   "reference_diameter",   "nose",       "body",        "fin_sets",
+    "mass", "surface", "nozzle_exit_diameter", "launch_lug", "rail_buttons"};
+
 static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
 {
-    static const char *const K[] = {
-        "name", "units",   "reference_diameter",   "nose",       "body",        "fin_sets",
-        "mass", "surface", "nozzle_exit_diameter", "launch_lug", "rail_buttons"};
+    const char *const *K = VEHICLE_KEYS;
     static const char *const UNITS[] = {"m", "cm", "mm", "in", "ft"};
-    const cJSON *f[N(K)];
-    if (!walk_object(w, obj, K, N(K), f))
+    const cJSON *f[N(VEHICLE_KEYS)];
+    if (!walk_object(w, obj, K, N(VEHICLE_KEYS), f))
         return;
     aero_vehicle *v = &r->c.vehicle;
     aero_fittings *fit = &r->c.fittings;
@@ -322,9 +325,7 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
     size_t unit;
     r->unit = aerod_unit_default();
     if (!f[1]) {
-        size_t saved = walk_push_key(w, "units");
-        walk_error(w, "missing_field", AEROD_MSG_UNITS_REQUIRED);
-        walk_pop(w, saved);
+        walk_missing_because(w, "units", AEROD_MSG_UNITS_REQUIRED);
     } else if (walk_enum(w, f[1], "units", true, UNITS, N(UNITS), &unit)) {
         r->unit = aerod_unit_find(UNITS[unit]);
         r->has_unit = true;
@@ -588,6 +589,19 @@ static void read_view(walk *w, const cJSON *include, const cJSON *min_severity, 
     walk_pop(w, saved);
 }
 
+/* A request that is a vehicle itself: an object without "vehicle" but with
+ * a field of the vehicle at its top level. */
+static bool is_bare_vehicle(const cJSON *root)
+{
+    if (!cJSON_IsObject(root) || cJSON_GetObjectItemCaseSensitive(root, "vehicle"))
+        return false;
+    for (const cJSON *m = root->child; m; m = m->next)
+        for (size_t i = 0; i < N(VEHICLE_KEYS); ++i)
+            if (strcmp(m->string, VEHICLE_KEYS[i]) == 0)
+                return true;
+    return false;
+}
+
 bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
                          aerod_request *req, aerod_errors *errs)
 {
@@ -614,7 +628,10 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     static const char *const K[] = {"vehicle", "conditions", "launch",      "flight",
                                     "import",  "include",    "min_severity"};
     const cJSON *f[N(K)];
-    if (walk_object(&w, root, K, N(K), f)) {
+    if (is_bare_vehicle(root)) {
+        /* One error that says what is wrong, not one per vehicle field. */
+        walk_missing_because(&w, "vehicle", AEROD_MSG_VEHICLE_NOT_WRAPPED);
+    } else if (walk_object(&w, root, K, N(K), f)) {
         /* What `aerod import` wrote about the design: carried, not read. */
         if (f[4] && !cJSON_IsObject(f[4])) {
             size_t saved = walk_push_key(&w, "import");

@@ -116,10 +116,12 @@ bool walk_object(walk *w, const cJSON *obj, const char *const *allowed, size_t n
     return true;
 }
 
-void walk_missing(walk *w, const char *key)
+void walk_missing(walk *w, const char *key) { walk_missing_because(w, key, AEROD_MSG_IS_REQUIRED); }
+
+void walk_missing_because(walk *w, const char *key, const char *message)
 {
     size_t saved = walk_push_key(w, key);
-    walk_error(w, "missing_field", AEROD_MSG_IS_REQUIRED);
+    walk_error(w, "missing_field", "%s", message);
     walk_pop(w, saved);
 }
 

@@ -50,8 +50,9 @@ bool walk_enum(walk *w, const cJSON *item, const char *key, bool required,
                const char *const *choices, size_t n, size_t *out);
 bool walk_string(walk *w, const cJSON *item, const char *key, bool required, size_t max_len,
                  const char **out);
-/* Reports a missing required member. */
+/* Reports a missing required member; _because with its own message. */
 void walk_missing(walk *w, const char *key);
+void walk_missing_because(walk *w, const char *key, const char *message);
 /* The JSON type name of an item, for messages. */
 const char *walk_type_name(const cJSON *item);
 

@@ -59,6 +59,9 @@
 #define AEROD_MSG_THE_STABILITY_ANALYSIS_FAILED_ON "the stability analysis failed on a validated vehicle"
 #define AEROD_MSG_TRANSFER_ENCODING_MUST_BE_EXACTLY "Transfer-Encoding must be exactly 'chunked'"
 #define AEROD_MSG_UNKNOWN_FIELD "is not a field of this object"
+#define AEROD_MSG_VEHICLE_NOT_WRAPPED                                                        \
+    "is required: the vehicle must be wrapped in {\"vehicle\": ...}; the request's top level "  \
+    "holds vehicle fields (nose, body, fin_sets, ...) instead"
 #define AEROD_MSG_UNITS_REQUIRED \
     "is required: the unit of every length, one of m, cm, mm, in, ft"
 
