@@ -150,6 +150,29 @@ static void bare_vehicle(void **state)
     assert_null(strstr(ERRS.e[1].message, "wrapped"));
 }
 
+/* An unknown key or a value not of an enum names the valid one close to it. */
+static void did_you_mean(void **state)
+{
+    (void)state;
+    expect_error(VEHICLE("", ", \"sweep_lenght\": 20", ""), "unknown_field",
+                 "/vehicle/fin_sets/0/sweep_lenght");
+    assert_string_equal(ERRS.e[0].message,
+                        "is not a field of this object (did you mean \"sweep_length\"?)");
+    expect_error(VEHICLE(", \"xyz\": 1", "", ""), "unknown_field", "/vehicle/nose/xyz");
+    assert_string_equal(ERRS.e[0].message, "is not a field of this object");
+    expect_error("{\"vehicle\": {\"units\": \"mm\", \"nose\": {\"shape\": \"tangent-ogive\", "
+                 "\"length\": 70, \"diameter\": 24}}}",
+                 "invalid_value", "/vehicle/nose/shape");
+    assert_non_null(strstr(ERRS.e[0].message, "lv_haack (did you mean \"tangent_ogive\"?)"));
+    expect_error("{\"vehicle\": {\"units\": \"millimetres\"}}", "invalid_value", "/vehicle/units");
+    assert_string_equal(ERRS.e[0].message,
+                        "must be one of: m, cm, mm, in, ft (did you mean \"mm\"?)");
+    expect_error("{\"vehicle\": {\"units\": \"furlong\"}}", "invalid_value", "/vehicle/units");
+    assert_string_equal(ERRS.e[0].message, "must be one of: m, cm, mm, in, ft");
+    expect_error("{\"vehicles\": {}}", "unknown_field", "/vehicles");
+    assert_non_null(strstr(ERRS.e[0].message, "(did you mean \"vehicle\"?)"));
+}
+
 static void conditions_ranges_and_lists(void **state)
 {
     (void)state;
@@ -369,6 +392,7 @@ int main(void)
         cmocka_unit_test(units_convert),
         cmocka_unit_test(units_required),
         cmocka_unit_test(bare_vehicle),
+        cmocka_unit_test(did_you_mean),
         cmocka_unit_test(conditions_ranges_and_lists),
         cmocka_unit_test(strictness),
         cmocka_unit_test(lexical),

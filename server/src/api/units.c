@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "aero/constants.h"
+#include "text/suggest.h"
 
 static const aerod_unit UNITS[] = {
     {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"ft", 0.3048},
@@ -44,3 +45,30 @@ double aerod_shown(const aerod_unit *u, aerod_quantity q, double v)
 }
 
 double aerod_scale(const aerod_unit *u, aerod_quantity q) { return aerod_shown(u, q, 1.0); }
+
+/* The units' names spelt out, British and American, for suggestions. */
+static const struct {
+    const char *word;
+    const char *unit;
+} WORDS[] = {
+    {"metre", "m"},       {"metres", "m"},       {"meter", "m"},       {"meters", "m"},
+    {"centimetre", "cm"}, {"centimetres", "cm"}, {"centimeter", "cm"}, {"centimeters", "cm"},
+    {"millimetre", "mm"}, {"millimetres", "mm"}, {"millimeter", "mm"}, {"millimeters", "mm"},
+    {"inch", "in"},       {"inches", "in"},      {"foot", "ft"},       {"feet", "ft"},
+};
+
+const char *aerod_unit_suggest(const char *given, const char *const *names, size_t n)
+{
+    for (size_t i = 0; i < sizeof WORDS / sizeof WORDS[0]; ++i) {
+        if (strlen(given) != strlen(WORDS[i].word))
+            continue;
+        size_t k = 0;
+        while (given[k] && (given[k] | 0x20) == WORDS[i].word[k])
+            ++k;
+        if (!given[k])
+            for (size_t j = 0; j < n; ++j)
+                if (strcmp(names[j], WORDS[i].unit) == 0)
+                    return names[j];
+    }
+    return aerod_suggest(given, names, n);
+}

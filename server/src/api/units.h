@@ -4,6 +4,8 @@
 #ifndef AEROD_UNITS_H
 #define AEROD_UNITS_H
 
+#include <stddef.h>
+
 typedef struct {
     const char *name;   /* "m", "cm", "mm", "in", "ft" */
     double metres;      /* one unit in metres */
@@ -11,6 +13,9 @@ typedef struct {
 
 /* The unit of that name, or NULL. */
 const aerod_unit *aerod_unit_find(const char *name);
+/* The unit of names[0..n) a misspelt units value most likely meant: the
+ * unit a word names ("millimetres", "Inches"), else aerod_suggest's. */
+const char *aerod_unit_suggest(const char *given, const char *const *names, size_t n);
 /* Metres, the default. */
 const aerod_unit *aerod_unit_default(void);
 

@@ -326,7 +326,7 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
     r->unit = aerod_unit_default();
     if (!f[1]) {
         walk_missing_because(w, "units", AEROD_MSG_UNITS_REQUIRED);
-    } else if (walk_enum(w, f[1], "units", true, UNITS, N(UNITS), &unit)) {
+    } else if (walk_enum_hint(w, f[1], "units", true, UNITS, N(UNITS), &unit, aerod_unit_suggest)) {
         r->unit = aerod_unit_find(UNITS[unit]);
         r->has_unit = true;
     }

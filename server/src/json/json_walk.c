@@ -1,6 +1,7 @@
 #include "json/json_walk.h"
 
 #include "text/messages.h"
+#include "text/suggest.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -103,7 +104,12 @@ bool walk_object(walk *w, const cJSON *obj, const char *const *allowed, size_t n
             ++i;
         size_t saved = walk_push_key(w, m->string);
         if (i == n) {
-            walk_error(w, "unknown_field", AEROD_MSG_UNKNOWN_FIELD);
+            const char *hint = aerod_suggest(m->string, allowed, n);
+            if (hint)
+                walk_error(w, "unknown_field", AEROD_MSG_UNKNOWN_FIELD AEROD_MSG_DID_YOU_MEAN,
+                           hint);
+            else
+                walk_error(w, "unknown_field", AEROD_MSG_UNKNOWN_FIELD);
         } else if (found[i]) {
             walk_error(w, "duplicate_key", AEROD_MSG_APPEARS_MORE_THAN_ONCE);
         } else {
@@ -211,6 +217,12 @@ bool walk_string(walk *w, const cJSON *item, const char *key, bool required, siz
 bool walk_enum(walk *w, const cJSON *item, const char *key, bool required,
                const char *const *choices, size_t n, size_t *out)
 {
+    return walk_enum_hint(w, item, key, required, choices, n, out, aerod_suggest);
+}
+
+bool walk_enum_hint(walk *w, const cJSON *item, const char *key, bool required,
+                    const char *const *choices, size_t n, size_t *out, walk_suggest suggest)
+{
     const char *s;
     if (!walk_string(w, item, key, required, 64, &s))
         return false;
@@ -225,8 +237,12 @@ bool walk_enum(walk *w, const cJSON *item, const char *key, bool required,
     list[0] = '\0';
     for (size_t i = 0; i < n && len + 1 < sizeof list; ++i)
         len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", choices[i]);
+    const char *hint = suggest(s, choices, n);
     size_t saved = walk_push_key(w, key);
-    walk_error(w, "invalid_value", AEROD_MSG_MUST_BE_ONE_OF, list);
+    if (hint)
+        walk_error(w, "invalid_value", AEROD_MSG_MUST_BE_ONE_OF AEROD_MSG_DID_YOU_MEAN, list, hint);
+    else
+        walk_error(w, "invalid_value", AEROD_MSG_MUST_BE_ONE_OF, list);
     walk_pop(w, saved);
     return false;
 }

@@ -30,7 +30,7 @@ void walk_error(walk *w, const char *code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
 /* Checks obj is an object whose keys are all in allowed[0..n) and appear
- * once; found[i] receives the member for allowed[i] (or NULL). Returns false
+ * once (an unknown key's error names the allowed key close to it, if any); found[i] receives the member for allowed[i] (or NULL). Returns false
  * (with an error) when obj is not an object. */
 bool walk_object(walk *w, const cJSON *obj, const char *const *allowed, size_t n,
                  const cJSON **found);
@@ -45,9 +45,14 @@ bool walk_number(walk *w, const cJSON *item, const char *key, bool required, dou
 bool walk_real(walk *w, const cJSON *item, const char *key, bool required, double *out);
 bool walk_int(walk *w, const cJSON *item, const char *key, bool required, long *out);
 bool walk_bool(walk *w, const cJSON *item, const char *key, bool required, bool *out);
-/* A string that must be one of choices[0..n); *out is its index. */
+/* A string that must be one of choices[0..n); *out is its index. Not one
+ * of them, the error names the choice aerod_suggest finds close to it
+ * ("did you mean"); walk_enum_hint with another way of finding it. */
+typedef const char *(*walk_suggest)(const char *given, const char *const *choices, size_t n);
 bool walk_enum(walk *w, const cJSON *item, const char *key, bool required,
                const char *const *choices, size_t n, size_t *out);
+bool walk_enum_hint(walk *w, const cJSON *item, const char *key, bool required,
+                    const char *const *choices, size_t n, size_t *out, walk_suggest suggest);
 bool walk_string(walk *w, const cJSON *item, const char *key, bool required, size_t max_len,
                  const char **out);
 /* Reports a missing required member; _because with its own message. */

@@ -11,6 +11,7 @@
 #define AEROD_MSG_GIVE_FACTOR_OR_MACH_AND "give factor, or mach and cd, not both"
 #define AEROD_MSG_GIVE_FINISH_OR_ROUGHNESS_NOT "give finish or roughness, not both"
 #define AEROD_MSG_GIVE_SWEEP_LENGTH_OR_SWEEP "give sweep_length or sweep_angle_deg, not both"
+#define AEROD_MSG_DID_YOU_MEAN " (did you mean \"%s\"?)"   /* appended to another message */
 #define AEROD_MSG_IS_REQUIRED "is required"
 #define AEROD_MSG_JSON_AT_BYTE "%s %s byte %zu"
 #define AEROD_MSG_METHOD_NOT_ALLOWED_ON_THIS "method not allowed on this resource (see the Allow header)"
