@@ -2371,12 +2371,16 @@ components:
               value:
                 error:
                   code: invalid_json
-                  message: malformed JSON near byte 12
+                  message: malformed JSON at line 1, column 13 (byte 12)
                   pointer: ''
+                  line: 1
+                  column: 13
                 errors:
                 - code: invalid_json
-                  message: malformed JSON near byte 12
+                  message: malformed JSON at line 1, column 13 (byte 12)
                   pointer: ''
+                  line: 1
+                  column: 13
             badTransferEncoding:
               summary: Transfer-Encoding other than chunked
               value:
@@ -3283,7 +3287,8 @@ components:
     error_error:
       title: Error
       description: 'One error: a stable code, a sentence, and the JSON pointer of the request field at
-        fault ("" for the whole request or for errors of the HTTP layer).'
+        fault ("" for the whole request or for errors of the HTTP layer); for invalid_json, the line and
+        column of the byte at fault (the message names them too, with the byte offset).'
       type: object
       additionalProperties: false
       required:
@@ -3334,23 +3339,57 @@ components:
           pattern: ^(/([^~/]|~[01])*)*$
         rule:
           $ref: '#/components/schemas/error_rule'
-      anyOf:
-      - allOf:
-        - &id001
-          properties:
-            code:
-              const: invalid_vehicle
-          required:
-          - code
-        - required:
-          - rule
-          properties:
-            rule:
-              $ref: '#/components/schemas/error_rule'
-      - allOf:
-        - not: *id001
-        - properties:
-            rule: false
+        line:
+          description: 'For invalid_json only (and always there): the line of the byte at fault, from
+            1 (lines end at LF).'
+          $ref: '#/components/schemas/error_position'
+        column:
+          description: 'For invalid_json only (and always there): its column in that line, from 1, counted
+            in characters (a UTF-8 sequence is one, a tab is one).'
+          $ref: '#/components/schemas/error_position'
+      allOf:
+      - anyOf:
+        - allOf:
+          - &id001
+            properties:
+              code:
+                const: invalid_json
+            required:
+            - code
+          - required:
+            - line
+            - column
+            properties:
+              line:
+                $ref: '#/components/schemas/error_position'
+              column:
+                $ref: '#/components/schemas/error_position'
+        - allOf:
+          - not: *id001
+          - properties:
+              line: false
+              column: false
+      - anyOf:
+        - allOf:
+          - &id002
+            properties:
+              code:
+                const: invalid_vehicle
+            required:
+            - code
+          - required:
+            - rule
+            properties:
+              rule:
+                $ref: '#/components/schemas/error_rule'
+        - allOf:
+          - not: *id002
+          - properties:
+              rule: false
+    error_position:
+      description: A line or column number of the request, from 1.
+      type: integer
+      minimum: 1
     error_rule:
       description: 'For invalid_vehicle only (and always there): the physical rule broken.'
       type: string
@@ -3558,7 +3597,7 @@ components:
           $ref: '#/components/schemas/geometry_planform_centroid'
       anyOf:
       - allOf:
-        - &id002
+        - &id003
           properties:
             shape:
               enum:
@@ -3575,7 +3614,7 @@ components:
             shape_parameter:
               type: number
       - allOf:
-        - not: *id002
+        - not: *id003
         - properties:
             shape_parameter: false
     geometry_planform_area:
@@ -4756,54 +4795,54 @@ components:
       allOf:
       - anyOf:
         - allOf:
-          - &id003
+          - &id004
             properties:
               units:
                 const: m
             required:
             - units
           - $ref: '#/components/schemas/vehicle_limits_m'
-        - not: *id003
-      - anyOf:
-        - allOf:
-          - &id004
-            properties:
-              units:
-                const: cm
-            required:
-            - units
-          - $ref: '#/components/schemas/vehicle_limits_cm'
         - not: *id004
       - anyOf:
         - allOf:
           - &id005
             properties:
               units:
-                const: mm
+                const: cm
             required:
             - units
-          - $ref: '#/components/schemas/vehicle_limits_mm'
+          - $ref: '#/components/schemas/vehicle_limits_cm'
         - not: *id005
       - anyOf:
         - allOf:
           - &id006
             properties:
               units:
-                const: in
+                const: mm
             required:
             - units
-          - $ref: '#/components/schemas/vehicle_limits_in'
+          - $ref: '#/components/schemas/vehicle_limits_mm'
         - not: *id006
       - anyOf:
         - allOf:
           - &id007
             properties:
               units:
+                const: in
+            required:
+            - units
+          - $ref: '#/components/schemas/vehicle_limits_in'
+        - not: *id007
+      - anyOf:
+        - allOf:
+          - &id008
+            properties:
+              units:
                 const: ft
             required:
             - units
           - $ref: '#/components/schemas/vehicle_limits_ft'
-        - not: *id007
+        - not: *id008
     vehicle_body_component:
       title: Body component
       description: 'A tube (one diameter) or a transition (a shoulder or a boat-tail: fore and aft diameters).
@@ -4909,7 +4948,7 @@ components:
       allOf:
       - anyOf:
         - allOf:
-          - &id008
+          - &id009
             properties:
               planform:
                 const: trapezoidal
@@ -4925,10 +4964,10 @@ components:
               span:
                 exclusiveMinimum: 0
               points: false
-        - not: *id008
+        - not: *id009
       - anyOf:
         - allOf:
-          - &id009
+          - &id010
             properties:
               planform:
                 const: elliptical
@@ -4946,10 +4985,10 @@ components:
               sweep_length: false
               sweep_angle_deg: false
               points: false
-        - not: *id009
+        - not: *id010
       - anyOf:
         - allOf:
-          - &id010
+          - &id011
             properties:
               planform:
                 const: free_form
@@ -4965,7 +5004,7 @@ components:
               span: false
               sweep_length: false
               sweep_angle_deg: false
-        - not: *id010
+        - not: *id011
       dependentSchemas:
         sweep_length:
           properties:
@@ -5310,7 +5349,7 @@ components:
       allOf:
       - anyOf:
         - allOf:
-          - &id011
+          - &id012
             properties:
               shape:
                 const: secant_ogive
@@ -5322,10 +5361,10 @@ components:
               shape_parameter:
                 exclusiveMinimum: 0
                 maximum: 1000
-        - not: *id011
+        - not: *id012
       - anyOf:
         - allOf:
-          - &id012
+          - &id013
             properties:
               shape:
                 const: parabolic
@@ -5335,10 +5374,10 @@ components:
               shape_parameter:
                 minimum: 0
                 maximum: 1
-        - not: *id012
+        - not: *id013
       - anyOf:
         - allOf:
-          - &id013
+          - &id014
             properties:
               shape:
                 const: power_series
@@ -5348,10 +5387,10 @@ components:
               shape_parameter:
                 minimum: 0.001
                 maximum: 1
-        - not: *id013
+        - not: *id014
       - anyOf:
         - allOf:
-          - &id014
+          - &id015
             properties:
               shape:
                 const: haack
@@ -5361,10 +5400,10 @@ components:
               shape_parameter:
                 minimum: 0
                 maximum: 0.6666666666666666
-        - not: *id014
+        - not: *id015
       - anyOf:
         - allOf:
-          - &id015
+          - &id016
             properties:
               shape:
                 enum:
@@ -5377,7 +5416,7 @@ components:
             - shape
           - properties:
               shape_parameter: false
-        - not: *id015
+        - not: *id016
     vehicle_positive_length:
       description: A length in the request's unit, greater than zero.
       type: number
@@ -5462,7 +5501,7 @@ components:
       allOf:
       - anyOf:
         - allOf:
-          - &id016
+          - &id017
             properties:
               shape:
                 const: secant_ogive
@@ -5474,10 +5513,10 @@ components:
               shape_parameter:
                 exclusiveMinimum: 0
                 maximum: 1000
-        - not: *id016
+        - not: *id017
       - anyOf:
         - allOf:
-          - &id017
+          - &id018
             properties:
               shape:
                 const: parabolic
@@ -5487,10 +5526,10 @@ components:
               shape_parameter:
                 minimum: 0
                 maximum: 1
-        - not: *id017
+        - not: *id018
       - anyOf:
         - allOf:
-          - &id018
+          - &id019
             properties:
               shape:
                 const: power_series
@@ -5500,10 +5539,10 @@ components:
               shape_parameter:
                 minimum: 0.001
                 maximum: 1
-        - not: *id018
+        - not: *id019
       - anyOf:
         - allOf:
-          - &id019
+          - &id020
             properties:
               shape:
                 const: haack
@@ -5513,10 +5552,10 @@ components:
               shape_parameter:
                 minimum: 0
                 maximum: 0.6666666666666666
-        - not: *id019
+        - not: *id020
       - anyOf:
         - allOf:
-          - &id020
+          - &id021
             properties:
               shape:
                 enum:
@@ -5529,7 +5568,7 @@ components:
             - shape
           - properties:
               shape_parameter: false
-        - not: *id020
+        - not: *id021
       dependentRequired:
         shape_parameter:
         - shape

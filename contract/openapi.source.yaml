@@ -2452,12 +2452,14 @@ components:
               summary: Malformed JSON
               value:
                 {
-                  "error": {"code": "invalid_json", "message": "malformed JSON near byte 12", "pointer": ""},
+                  "error": {"code": "invalid_json", "message": "malformed JSON at line 1, column 13 (byte 12)", "pointer": "", "line": 1, "column": 13},
                   "errors": [
                     {
                       "code": "invalid_json",
-                      "message": "malformed JSON near byte 12",
-                      "pointer": ""
+                      "message": "malformed JSON at line 1, column 13 (byte 12)",
+                      "pointer": "",
+                      "line": 1,
+                      "column": 13
                     }
                   ]
                 }

@@ -241,6 +241,38 @@ static void lexical(void **state)
     assert_rel(REQ.c.vehicle.mass.cg, 0.175, 1e-12);
 }
 
+/* A syntax error's place as line and column, worked by hand. */
+static void syntax_error_line_column(void **state)
+{
+    (void)state;
+    /* Line 4 is 4 spaces, "nose": (col 5-11), a space, { (13), "shape":
+     * (14-21), a space, "conical" (23-31), a space: the missing comma leaves
+     * "length" at column 33, byte 2 + 15 + 19 + 32 = 68. */
+    expect_error("{\n"
+                 "  \"vehicle\": {\n"
+                 "    \"units\": \"mm\",\n"
+                 "    \"nose\": {\"shape\": \"conical\" \"length\": 1}\n"
+                 "  }\n"
+                 "}\n",
+                 "invalid_json", "");
+    assert_int_equal(ERRS.total, 1);
+    assert_int_equal(ERRS.e[0].line, 4);
+    assert_int_equal(ERRS.e[0].column, 33);
+    assert_int_equal(ERRS.e[0].offset, 68);
+    assert_string_equal(ERRS.e[0].message, "malformed JSON at line 4, column 33 (byte 68)");
+    /* A lexical error: line 2 is a tab, a quote, e-acute (two bytes, one
+     * character) and the raw control character, at column 4, byte 13 + 4 */
+    expect_error("{\"vehicle\": \n\t\"\xc3\xa9\x01\"}", "invalid_json", "");
+    assert_int_equal(ERRS.e[0].line, 2);
+    assert_int_equal(ERRS.e[0].column, 4);
+    assert_string_equal(ERRS.e[0].message,
+                        "raw control character in a string at line 2, column 4 (byte 17)");
+    /* the end of a truncated body: just past its last byte */
+    expect_error("{\"vehicle\": ", "invalid_json", "");
+    assert_int_equal(ERRS.e[0].line, 1);
+    assert_int_equal(ERRS.e[0].column, 13);
+}
+
 /* The core's rules come back as invalid_vehicle errors with pointers and
  * values in the request's units. */
 static void physics_errors_point_at_fields(void **state)
@@ -396,6 +428,7 @@ int main(void)
         cmocka_unit_test(conditions_ranges_and_lists),
         cmocka_unit_test(strictness),
         cmocka_unit_test(lexical),
+        cmocka_unit_test(syntax_error_line_column),
         cmocka_unit_test(physics_errors_point_at_fields),
         cmocka_unit_test(sweep_limits),
         cmocka_unit_test(error_list_is_bounded),

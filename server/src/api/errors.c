@@ -16,6 +16,7 @@ bool aerod_errors_add(aerod_errors *errs, const char *code, const char *rule, co
     e->rule = rule;
     e->has_offset = false;
     e->offset = 0;
+    e->line = e->column = 0;
     snprintf(e->pointer, sizeof e->pointer, "%s", pointer);
     va_list ap;
     va_start(ap, fmt);
@@ -24,12 +25,34 @@ bool aerod_errors_add(aerod_errors *errs, const char *code, const char *rule, co
     return errs->n < AEROD_MAX_ERRORS;
 }
 
-void aerod_errors_add_json(aerod_errors *errs, size_t offset, const char *what, const char *where)
+/* The line and column of text[offset], from 1: lines end at '\n', and the
+ * column counts characters (UTF-8 continuation bytes are not counted). */
+static void line_column(const char *text, size_t len, size_t offset, size_t *line, size_t *column)
 {
-    size_t before = errs->n;
-    aerod_errors_add(errs, "invalid_json", NULL, "", AEROD_MSG_JSON_AT_BYTE, what, where, offset);
+    *line = 1;
+    *column = 1;
+    for (size_t i = 0; i < offset && i < len; ++i) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n') {
+            ++*line;
+            *column = 1;
+        } else if ((c & 0xc0) != 0x80) {
+            ++*column;
+        }
+    }
+}
+
+void aerod_errors_add_json(aerod_errors *errs, const char *text, size_t len, size_t offset,
+                           const char *what)
+{
+    size_t before = errs->n, line, column;
+    line_column(text, len, offset, &line, &column);
+    aerod_errors_add(errs, "invalid_json", NULL, "", AEROD_MSG_JSON_AT, what, line, column, offset);
     if (errs->n > before) {
-        errs->e[before].has_offset = true;
-        errs->e[before].offset = offset;
+        aerod_error *e = &errs->e[before];
+        e->has_offset = true;
+        e->offset = offset;
+        e->line = line;
+        e->column = column;
     }
 }

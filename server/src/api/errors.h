@@ -13,8 +13,9 @@ typedef struct {
     const char *rule;                 /* invalid_vehicle: the core's rule name; else NULL */
     char pointer[AEROD_POINTER_MAX];  /* RFC 6901 */
     char message[384];
-    bool has_offset;                  /* invalid_json: the byte of the request at fault */
+    bool has_offset;                  /* invalid_json: the byte of the request at fault, */
     size_t offset;
+    size_t line, column;              /* and its line and column, from 1 */
 } aerod_error;
 
 typedef struct {
@@ -27,7 +28,9 @@ typedef struct {
  * list is full, so a caller may stop looking. */
 bool aerod_errors_add(aerod_errors *errs, const char *code, const char *rule, const char *pointer,
                       const char *fmt, ...) __attribute__((format(printf, 5, 6)));
-/* An invalid_json error "<what> <where> byte <offset>" (where: "at", "near"). */
-void aerod_errors_add_json(aerod_errors *errs, size_t offset, const char *what, const char *where);
+/* An invalid_json error "<what> at line L, column C (byte <offset>)" about
+ * text[offset] of text[0..len). */
+void aerod_errors_add_json(aerod_errors *errs, const char *text, size_t len, size_t offset,
+                           const char *what);
 
 #endif

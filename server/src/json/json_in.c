@@ -613,14 +613,14 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     size_t at = 0;
     const char *lex = aerod_json_lex_check(text, len, &at);
     if (lex) {
-        aerod_errors_add_json(errs, at, lex, "at");
+        aerod_errors_add_json(errs, text, len, at, lex);
         return false;
     }
     const char *end = NULL;
     cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
     if (!root) {
         size_t off = end && end >= text ? (size_t)(end - text) : 0;
-        aerod_errors_add_json(errs, off, "malformed JSON", "near");
+        aerod_errors_add_json(errs, text, len, off, "malformed JSON");
         return false;
     }
     walk w;

@@ -169,6 +169,10 @@ static void write_error(jw *w, const aerod_error *e)
     jw_kstring(w, "pointer", e->pointer);
     if (e->rule)
         jw_kstring(w, "rule", e->rule);
+    if (e->has_offset) {
+        jw_kint(w, "line", (long long)e->line);
+        jw_kint(w, "column", (long long)e->column);
+    }
     jw_object_end(w);
 }
 

@@ -13,7 +13,7 @@
 #define AEROD_MSG_GIVE_SWEEP_LENGTH_OR_SWEEP "give sweep_length or sweep_angle_deg, not both"
 #define AEROD_MSG_DID_YOU_MEAN " (did you mean \"%s\"?)"   /* appended to another message */
 #define AEROD_MSG_IS_REQUIRED "is required"
-#define AEROD_MSG_JSON_AT_BYTE "%s %s byte %zu"
+#define AEROD_MSG_JSON_AT "%s at line %zu, column %zu (byte %zu)"
 #define AEROD_MSG_METHOD_NOT_ALLOWED_ON_THIS "method not allowed on this resource (see the Allow header)"
 #define AEROD_MSG_MUST_BE_AN_ARRAY_GOT "must be an array (got %s)"
 #define AEROD_MSG_MUST_BE_AN_INTEGER_GOT "must be an integer (got %g)"
