@@ -5670,12 +5670,13 @@ components:
             CARRY_OVER_SEPARATED: part of a fin set''s root chord lies over a boat-tail steeper than 10
             degrees, and the carry-over is reduced in proportion. TRANSONIC_CP_NOT_MODELLED: CP movement
             in the transonic zone is not modelled. VISCOUS_TERMS_TURBULENT: the viscous corrections assume
-            a turbulent boundary layer. Stability findings (verdict rules; docs/warnings.md): NO_CG, MARGIN_NEGATIVE,
-            MARGIN_BELOW_MINIMUM, MARGIN_BELOW_RECOMMENDED, MARGIN_WEATHERCOCK, CG_MOVES_AFT, TRANSONIC_MARGIN_LOSS,
-            TRANSONIC_NOT_ANALYSED, PEAK_MACH_BEYOND_SWEEP, SLENDER_VEHICLE, ALPHA_MARGIN_BELOW_MINIMUM,
-            ALPHA_MARGIN_ZERO, GUST_ANGLE_HIGH, GUST_MARGIN_NEGATIVE, GUST_MARGIN_BELOW_MINIMUM, GUST_ANGLE_OUTSIDE_SWEEP,
-            FIN_ASPECT_RATIO_OUTSIDE_DATA, FIN_THICKNESS_OUTSIDE_DATA, DAMPING_SINGLE_PLANE, DAMPING_NEGATIVE,
-            NO_PITCH_INERTIA.'
+            a turbulent boundary layer. UNITS_SUSPECT: the vehicle''s size is no rocket''s in its declared
+            unit but is in another, which the message names (pointer /vehicle/units). Stability findings
+            (verdict rules; docs/warnings.md): NO_CG, MARGIN_NEGATIVE, MARGIN_BELOW_MINIMUM, MARGIN_BELOW_RECOMMENDED,
+            MARGIN_WEATHERCOCK, CG_MOVES_AFT, TRANSONIC_MARGIN_LOSS, TRANSONIC_NOT_ANALYSED, PEAK_MACH_BEYOND_SWEEP,
+            SLENDER_VEHICLE, ALPHA_MARGIN_BELOW_MINIMUM, ALPHA_MARGIN_ZERO, GUST_ANGLE_HIGH, GUST_MARGIN_NEGATIVE,
+            GUST_MARGIN_BELOW_MINIMUM, GUST_ANGLE_OUTSIDE_SWEEP, FIN_ASPECT_RATIO_OUTSIDE_DATA, FIN_THICKNESS_OUTSIDE_DATA,
+            DAMPING_SINGLE_PLANE, DAMPING_NEGATIVE, NO_PITCH_INERTIA.'
           type: string
           enum:
           - TABLE_CLAMPED
@@ -5704,6 +5705,7 @@ components:
           - DRAG_FLIGHT_AVERAGE
           - FINS_FRONTAL_AREA
           - DRAG_ABOVE_GENERIC
+          - UNITS_SUSPECT
           - NO_CG
           - NO_FINS
           - MARGIN_NEGATIVE

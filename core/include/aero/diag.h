@@ -82,7 +82,8 @@ typedef enum {
     AERO_FIELD_WEATHERCOCK,
     AERO_FIELD_SLENDER_CALIBERS,
     AERO_FIELD_GUST_LIMIT,
-    AERO_FIELD_DAMPING_SPEED
+    AERO_FIELD_DAMPING_SPEED,
+    AERO_FIELD_UNITS              /* the vehicle's length unit (the caller's: the core is SI) */
 } aero_field;
 
 /* An input of the case: part, index, field, and for a field that is a list
@@ -146,6 +147,8 @@ typedef enum {
     AERO_D_DRAG_FLIGHT_AVERAGE, /* drag: the paper's caution that flown drag runs higher */
     AERO_D_FINS_FRONTAL_AREA, /* drag: the fins' edges present over half the body's area */
     AERO_D_DRAG_ABOVE_GENERIC, /* drag: the build-up far above the generic curve, and why */
+    AERO_D_UNITS_SUSPECT, /* the caller's: implausible size in the request's unit (value length,
+                             extra diameter, parameter the unit that fits) */
     /* The stability rules (reasons of the verdict). */
     AERO_D_NO_CG, /* error: no CG, no margin */
     AERO_D_NO_FINS, /* error: a body alone is not statically stable */

@@ -111,6 +111,23 @@ static int run_methods(aerod_run run, aerod_analysis *a, aerod_errors *errs)
     return 0;
 }
 
+/* A size no rocket has, in the request's unit, that another unit makes
+ * plausible: the warning names that unit. The core is SI and knows no unit,
+ * so this check is the edge's. */
+static void check_units(aerod_analysis *a)
+{
+    const aero_geometry *g = &a->p.geometry;
+    const aerod_unit *likely = aerod_unit_suspect(a->unit, g->length, g->reference_diameter);
+    if (!likely)
+        return;
+    aero_path units = {.part = AERO_PART_VEHICLE, .field = AERO_FIELD_UNITS};
+    aero_diag d = aero_diag_make(AERO_D_UNITS_SUSPECT, AERO_WARNING, units);
+    d.value = g->length;
+    d.extra = g->reference_diameter;
+    d.parameter = likely->name;
+    aero_diag_add(&a->diags, &d);
+}
+
 int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis **out,
                        aerod_errors *errs)
 {
@@ -126,6 +143,7 @@ int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis *
         return invalid(a, errs);
     if (st != AERO_OK)
         return internal_error(errs, AEROD_MSG_THE_CASE_COULD_NOT_BE);
+    check_units(a);
     a->n_mach = a->p.c.conditions.n_mach;
     a->n_alpha = a->p.c.conditions.n_alpha;
     if (!allocate(a))

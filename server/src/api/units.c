@@ -1,5 +1,7 @@
 #include "api/units.h"
 
+#include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "aero/constants.h"
@@ -71,4 +73,35 @@ const char *aerod_unit_suggest(const char *given, const char *const *names, size
                     return names[j];
     }
     return aerod_suggest(given, names, n);
+}
+
+static bool plausible(double length, double diameter)
+{
+    return length >= AEROD_PLAUSIBLE_LENGTH_MIN && length <= AEROD_PLAUSIBLE_LENGTH_MAX &&
+           diameter >= AEROD_PLAUSIBLE_DIAMETER_MIN && diameter <= AEROD_PLAUSIBLE_DIAMETER_MAX;
+}
+
+const aerod_unit *aerod_unit_suspect(const aerod_unit *declared, double length, double diameter)
+{
+    if (!(length > 0.0) || !(diameter > 0.0) || plausible(length, diameter))
+        return NULL;
+    double mid_l = sqrt(AEROD_PLAUSIBLE_LENGTH_MIN * AEROD_PLAUSIBLE_LENGTH_MAX);
+    double mid_d = sqrt(AEROD_PLAUSIBLE_DIAMETER_MIN * AEROD_PLAUSIBLE_DIAMETER_MAX);
+    const aerod_unit *best = NULL;
+    double best_score = HUGE_VAL;
+    for (size_t i = 0; i < sizeof UNITS / sizeof UNITS[0]; ++i) {
+        const aerod_unit *u = &UNITS[i];
+        if (u == declared)
+            continue;
+        double k = u->metres / declared->metres;   /* the same figures in u */
+        double l = length * k, d = diameter * k;
+        if (!plausible(l, d))
+            continue;
+        double score = fabs(log(l / mid_l)) + fabs(log(d / mid_d));
+        if (score < best_score) {
+            best_score = score;
+            best = u;
+        }
+    }
+    return best;
 }

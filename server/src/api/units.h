@@ -19,6 +19,24 @@ const char *aerod_unit_suggest(const char *given, const char *const *names, size
 /* Metres, the default. */
 const aerod_unit *aerod_unit_default(void);
 
+/* The sizes of real rockets, in metres, against which a vehicle's size
+ * suggests a unit mix-up (UNITS_SUSPECT, docs/warnings.md). Lower: the
+ * smallest flown models, such as a half-scale Estes Mosquito 54 mm long and
+ * 7 mm across ("The Gnat", amateurgeek.blogspot.com, 2009), with margin.
+ * Upper: the largest amateur vehicles, such as Copenhagen Suborbitals'
+ * Spica, about 13 m long and 0.95 m across, with margin. */
+#define AEROD_PLAUSIBLE_LENGTH_MIN 0.05
+#define AEROD_PLAUSIBLE_LENGTH_MAX 20.0
+#define AEROD_PLAUSIBLE_DIAMETER_MIN 0.005
+#define AEROD_PLAUSIBLE_DIAMETER_MAX 1.5
+
+/* The unit a vehicle of that length and reference diameter (in metres, as
+ * read in the declared unit) was most likely written in, or NULL: NULL when
+ * both lie in the plausible ranges, or when no other unit brings both into
+ * them; of several that do, the one whose sizes lie nearest the ranges'
+ * geometric middles (the sum of the two distances in log scale). */
+const aerod_unit *aerod_unit_suspect(const aerod_unit *declared, double length, double diameter);
+
 /* What a number is: lengths, areas and volumes are in the request's unit,
  * angles in degrees on the wire; everything else is as the core has it. */
 typedef enum {

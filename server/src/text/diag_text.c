@@ -63,6 +63,7 @@ const char *aerod_field_name(aero_field f)
     case AERO_FIELD_SLENDER_CALIBERS: return "slender_calibers";
     case AERO_FIELD_GUST_LIMIT: return "gust_limit_deg";
     case AERO_FIELD_DAMPING_SPEED: return "damping_speed";
+    case AERO_FIELD_UNITS: return "units";
     }
     return "";
 }
@@ -186,7 +187,8 @@ static aerod_quantity field_quantity(aero_field f)
     case AERO_FIELD_WEATHERCOCK:
     case AERO_FIELD_SLENDER_CALIBERS:
     case AERO_FIELD_GUST_LIMIT:
-    case AERO_FIELD_DAMPING_SPEED: return AEROD_Q_PLAIN;
+    case AERO_FIELD_DAMPING_SPEED:
+    case AERO_FIELD_UNITS: return AEROD_Q_PLAIN;
     default: return AEROD_Q_LENGTH;
     }
 }
@@ -672,8 +674,33 @@ static void stability_sentence(const aerod_text_ctx *r, const aero_stability_res
     }
 }
 
+/* UNITS_SUSPECT: the size as written, the plausible sizes, and the size in
+ * the unit that fits. */
+static void units_sentence(const aero_diag *d, const aerod_unit *u, char *b, size_t cap)
+{
+    const aerod_unit *likely = d->parameter ? aerod_unit_find(d->parameter) : NULL;
+    if (!likely) {
+        snprintf(b, cap, "%s", aero_code_name(d->code));
+        return;
+    }
+    double k = likely->metres / u->metres;   /* the figures read in the likely unit, in m */
+    snprintf(b, cap,
+             "the vehicle is %g %s long with a reference diameter of %g %s: no rocket is that "
+             "size (%g to %g m long, %g mm to %g m across); read in %s it is %g m long and %g mm "
+             "across: are its lengths in \"%s\", not \"%s\"?",
+             aerod_shown(u, AEROD_Q_LENGTH, d->value), u->name,
+             aerod_shown(u, AEROD_Q_LENGTH, d->extra), u->name, AEROD_PLAUSIBLE_LENGTH_MIN,
+             AEROD_PLAUSIBLE_LENGTH_MAX, 1e3 * AEROD_PLAUSIBLE_DIAMETER_MIN,
+             AEROD_PLAUSIBLE_DIAMETER_MAX, likely->name, d->value * k, 1e3 * d->extra * k,
+             likely->name, u->name);
+}
+
 void aerod_diag_message(const aero_diag *d, const aerod_text_ctx *ctx, char *buf, size_t cap)
 {
+    if (d->code == AERO_D_UNITS_SUSPECT) {
+        units_sentence(d, ctx->unit, buf, cap);
+        return;
+    }
     switch (aero_code_kind_of(d->code)) {
     case AERO_KIND_VALIDATION: aerod_validation_message(d, ctx->unit, buf, cap); break;
     case AERO_KIND_NOTE: note_sentence(d, buf, cap); break;
