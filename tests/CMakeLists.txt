@@ -63,6 +63,15 @@ add_test(NAME browser
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-artefacts)
 set_tests_properties(browser PROPERTIES TIMEOUT 150)
 
+# Connection exhaustion under a trickling attack from 16 loopback addresses:
+# a normal client's p99 at most 100 ms. Timing, so not under the sanitizers.
+if(NOT AEROD_SANITIZE)
+  add_test(NAME load_exhaustion
+    COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/load/test_exhaustion.py
+            $<TARGET_FILE:aerod> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(load_exhaustion PROPERTIES TIMEOUT 90 LABELS load)
+endif()
+
 # Every curl example of the README, run against a real daemon.
 add_test(NAME readme_examples
   COMMAND ${AEROD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme/test_readme_examples.py

@@ -20,6 +20,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import harness  # noqa: E402
 import test_config  # noqa: E402
 import test_csv  # noqa: E402
+import test_deadlines  # noqa: E402
 import test_hostile  # noqa: E402
 import test_import  # noqa: E402
 import test_protocol  # noqa: E402
@@ -86,7 +87,7 @@ def main(argv):
     ctx = Context(os.path.abspath(binary), os.path.abspath(source_dir))
     suite = []
     for module in (test_config, test_routes, test_web, test_summary, test_csv, test_protocol,
-                   test_hostile, test_import, test_shutdown):
+                   test_hostile, test_import, test_shutdown, test_deadlines):
         suite += module.tests(ctx)
     suite += test_render.tests(ctx)
     suite.append(("test_shared_daemon_exits_0", test_shared_daemon_exits_0))

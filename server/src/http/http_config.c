@@ -42,8 +42,15 @@ static const option options[] = {
              AEROD_API_MAX_POINTS, "longest angle-of-attack sweep accepted"),
     SIZE_OPT("--connection-timeout", "AEROD_CONNECTION_TIMEOUT", "SECONDS", connection_timeout, 1,
              86400, "close a connection idle this long; also bounds the drain on SIGTERM"),
-    SIZE_OPT("--connection-limit", "AEROD_CONNECTION_LIMIT", "N", connection_limit, 1, 1000000,
-             "concurrent connections, all clients together (at least --threads)"),
+    SIZE_OPT("--header-timeout", "AEROD_HEADER_TIMEOUT", "SECONDS", header_timeout, 1, 86400,
+             "close a connection whose request headers are not all in this long after it\n"
+             "      opened or after its last reply, however often it sends a byte"),
+    SIZE_OPT("--body-timeout", "AEROD_BODY_TIMEOUT", "SECONDS", body_timeout, 1, 86400,
+             "close a connection whose request body is not all in this long after its headers"),
+    SIZE_OPT(
+        "--connection-limit", "AEROD_CONNECTION_LIMIT", "N", connection_limit, 1, 1000000,
+        "concurrent connections, all clients together (at least --threads); from 90 %\n"
+        "      of it on, connections still sending headers after 1 s are closed, oldest first"),
     SIZE_OPT("--per-ip-limit", "AEROD_PER_IP_LIMIT", "N", per_ip_limit, 0, 1000000,
              "concurrent connections from one client address; 0 = no limit"),
     SIZE_OPT("--connection-memory", "AEROD_CONNECTION_MEMORY", "BYTES", connection_memory, 8192,
@@ -77,6 +84,9 @@ static void set_defaults(aerod_http_config *cfg)
     cfg->max_response = (size_t)16 << 20;
     cfg->limits = aerod_api_default_limits();
     cfg->connection_timeout = 10;
+    cfg->header_timeout = 10;
+    /* An 8 MiB design file at 2 Mbit/s. */
+    cfg->body_timeout = 60;
     cfg->connection_limit = 1024;
     cfg->per_ip_limit = 64;
     cfg->connection_memory = 32768;

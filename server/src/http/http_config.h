@@ -28,6 +28,8 @@ typedef struct {
     size_t max_response;        /* reply body limit, bytes */
     aerod_api_limits limits;    /* sweep limits handed to aerod_api_handle */
     size_t connection_timeout;  /* seconds of inactivity before a connection is dropped */
+    size_t header_timeout;      /* seconds for a request's headers, however they trickle */
+    size_t body_timeout;        /* seconds for a request's body, from its headers */
     size_t connection_limit;    /* concurrent connections, all clients */
     size_t per_ip_limit;        /* concurrent connections per client address, 0 = no limit */
     size_t connection_memory;   /* MHD's per-connection pool: bounds request line + headers */

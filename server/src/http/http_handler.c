@@ -185,6 +185,7 @@ static enum MHD_Result begin(aerod_http_server *srv, struct MHD_Connection *c, c
     request *rq = calloc(1, sizeof *rq);
     if (rq == NULL)
         return MHD_NO;
+    aerod_http_guard_phase(srv->guard, c, AEROD_GUARD_BODY);
     clock_gettime(CLOCK_MONOTONIC, &rq->start);
     *con_cls = rq;
     atomic_fetch_add(&srv->in_flight, 1);
@@ -419,6 +420,7 @@ enum MHD_Result aerod_http_on_request(void *cls, struct MHD_Connection *c, const
     }
     /* The whole request is in: the reply goes out on this later call, which
      * keeps the connection alive. */
+    aerod_http_guard_phase(srv->guard, c, AEROD_GUARD_REPLY);
     return answer(srv, c, rq, method);
 }
 
@@ -440,9 +442,10 @@ void aerod_http_on_completed(void *cls, struct MHD_Connection *c, void **con_cls
 {
     aerod_http_server *srv = cls;
     request *rq = *con_cls;
-    (void)c;
     if (rq == NULL)
         return;
+    /* Kept alive, the connection now waits for its next request's headers. */
+    aerod_http_guard_phase(srv->guard, c, AEROD_GUARD_HEADERS);
     if (!srv->cfg->quiet) {
         struct timespec now;
         clock_gettime(CLOCK_MONOTONIC, &now);

@@ -50,7 +50,8 @@ static struct MHD_Daemon *start(aerod_http_server *srv, const aerod_http_config 
         MHD_OPTION_CONNECTION_LIMIT, (unsigned int)cfg->connection_limit,
         MHD_OPTION_PER_IP_CONNECTION_LIMIT, (unsigned int)cfg->per_ip_limit,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, cfg->connection_memory, MHD_OPTION_NOTIFY_COMPLETED,
-        aerod_http_on_completed, srv, MHD_OPTION_END);
+        aerod_http_on_completed, srv, MHD_OPTION_NOTIFY_CONNECTION, aerod_http_guard_notify,
+        srv->guard, MHD_OPTION_END);
 }
 
 static void print_address(const aerod_http_config *cfg, const char *what, unsigned port)
@@ -107,7 +108,13 @@ int aerod_serve_main(int argc, char **argv)
     }
     signal(SIGPIPE, SIG_IGN); /* a closed stderr pipe must not kill the daemon */
 
-    aerod_http_server srv = {.cfg = &cfg};
+    aerod_http_guard guard;
+    if (!aerod_http_guard_start(&guard, cfg.connection_limit, cfg.header_timeout,
+                                cfg.body_timeout)) {
+        fprintf(stderr, "aerod serve: cannot start the connection guard\n");
+        return 1;
+    }
+    aerod_http_server srv = {.cfg = &cfg, .guard = &guard};
     atomic_init(&srv.in_flight, 0);
     atomic_init(&srv.stopping, false);
     address addr;
@@ -115,6 +122,7 @@ int aerod_serve_main(int argc, char **argv)
     struct MHD_Daemon *d = start(&srv, &cfg, &addr);
     if (d == NULL) {
         int e = errno;
+        aerod_http_guard_stop(&guard);
         print_address(&cfg, "cannot listen on", (unsigned)cfg.port);
         if (e != 0)
             fprintf(stderr, "aerod serve: %s\n", strerror(e));
@@ -141,6 +149,7 @@ int aerod_serve_main(int argc, char **argv)
     if (left > 0)
         aerod_http_log_line("aerod: stopping with %zu requests unfinished", left);
     MHD_stop_daemon(d);
+    aerod_http_guard_stop(&guard);
     if (listener != MHD_INVALID_SOCKET)
         close(listener);
     if (!cfg.quiet)
