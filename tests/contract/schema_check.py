@@ -248,6 +248,20 @@ def openapi_examples(docs, store, path):
                   if p.get("name") == "name"][0]["schema"]["enum"]
     except (KeyError, IndexError, TypeError):
         listed = None
+    # The operation's examples agree: the schema its path example names is
+    # the one its reply example shows.
+    try:
+        op = paths["/v1/schemas/{name}"]
+        named = [p for p in op["parameters"] if p.get("name") == "name"][0]["example"]
+        shown = [ex["value"]["$id"] for ex in
+                 op["get"]["responses"]["200"]["content"]["application/json"]["examples"].values()]
+    except (KeyError, IndexError, TypeError):
+        named, shown = None, []
+    if named is None or any(not i.endswith("/%s.json" % named) for i in shown) or not shown:
+        bad.append("%s: /v1/schemas/{name}'s example %r is not the schema its reply example shows"
+                   " %r" % (path, named, shown))
+    else:
+        print("PASS %s: /v1/schemas/{name}'s parameter and reply examples agree" % path)
     if listed is None or sorted(listed) != served:
         bad.append("%s: /v1/schemas/{name} lists %r, schemas/ holds %r" % (path, listed, served))
     else:
