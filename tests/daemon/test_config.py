@@ -12,6 +12,8 @@ FLAGS = {
     "--max-body": "AEROD_MAX_BODY", "--max-response": "AEROD_MAX_RESPONSE",
     "--max-mach-points": "AEROD_MAX_MACH_POINTS", "--max-alpha-points": "AEROD_MAX_ALPHA_POINTS",
     "--connection-timeout": "AEROD_CONNECTION_TIMEOUT",
+    "--header-timeout": "AEROD_HEADER_TIMEOUT", "--body-timeout": "AEROD_BODY_TIMEOUT",
+    "--max-import-body": "AEROD_MAX_IMPORT_BODY",
     "--connection-limit": "AEROD_CONNECTION_LIMIT", "--per-ip-limit": "AEROD_PER_IP_LIMIT",
     "--connection-memory": "AEROD_CONNECTION_MEMORY", "--cors-origin": "AEROD_CORS_ORIGIN",
     "--quiet": "AEROD_QUIET",
@@ -28,6 +30,19 @@ def test_help(ctx):
     for default in ("127.0.0.1", "8080", "262144", "10"):
         assert "default " + default in out, default
     assert "--help" in out
+
+
+def test_help_lists_every_route(ctx):
+    """Every path of openapi.yaml, with its methods, is in serve --help's Routes."""
+    import yaml
+    rc, out, _ = run_aerod(ctx.binary, ["--help"])
+    routes = " ".join(out[out.index("Routes:"):].split())
+    with open(os.path.join(ctx.source_dir, "openapi.yaml"), encoding="utf-8") as f:
+        paths = yaml.safe_load(f)["paths"]
+    for path, ops in paths.items():
+        for method in ("get", "post"):
+            if method in ops:
+                assert "%s %s" % (method.upper(), path) in routes, (method, path, routes)
 
 
 BAD = [
@@ -113,5 +128,6 @@ def test_port_in_use_exit_1(ctx):
 
 def tests(ctx):
     return [(f.__name__, f) for f in (
-        test_help, test_bad_values_exit_2, test_env_port, test_flags_override_env,
+        test_help, test_help_lists_every_route, test_bad_values_exit_2, test_env_port,
+        test_flags_override_env,
         test_env_limits, test_port_in_use_exit_1)]
