@@ -241,6 +241,48 @@ static void lexical(void **state)
     assert_rel(REQ.c.vehicle.mass.cg, 0.175, 1e-12);
 }
 
+/* JSON's number grammar (RFC 8259 section 6), which cJSON is laxer than. */
+static void number_grammar(void **state)
+{
+    (void)state;
+    static const char *const bad[] = {"50.", ".5", "+1",    "01",  "-01",   "1.", "1e",
+                                      "1e+", "-",  "1.2.3", "1-2", "1E5.0", "--1"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char body[64];
+        snprintf(body, sizeof body, "{\"vehicle\": %s}", bad[i]);
+        expect_error(body, "invalid_json", "");
+        assert_non_null(strstr(ERRS.e[0].message, "grammar"));
+    }
+    expect_error("{\"vehicle\": 0x10}", "invalid_json", ""); /* 0, then no JSON */
+    /* -0.5e-3, 0, 1E+2 and 10 are numbers: the vehicle is the wrong type */
+    static const char *const good[] = {"-0.5e-3", "0", "1E+2", "10", "-0", "0.25"};
+    for (size_t i = 0; i < sizeof good / sizeof good[0]; i++) {
+        char body[64];
+        snprintf(body, sizeof body, "{\"vehicle\": %s}", good[i]);
+        expect_error(body, "wrong_type", "/vehicle");
+    }
+}
+
+/* \u escapes: four hex digits, surrogates in pairs, never U+0000 (which
+ * would cut a C string: "span\u0000evil" read as span). */
+static void unicode_escapes(void **state)
+{
+    (void)state;
+    static const char *const bad[] = {"\"span\\u0000evil\"", "\"tangent_ogive\\uZZZZjunk\"",
+                                      "\"\\u12\"",           "\"\\ud800\"",
+                                      "\"\\ud800\\u0041\"",  "\"\\udc00\"",
+                                      "\"\\x41\"",           "\"\\U0041\""};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char body[96];
+        snprintf(body, sizeof body, "{\"vehicle\": {%s: 1}}", bad[i]);
+        expect_error(body, "invalid_json", "");
+    }
+    /* a pair, a BMP letter and every simple escape are fine: the key is unknown */
+    assert_false(accept("{\"vehicle\": {\"units\": \"m\", "
+                        "\"\\ud83d\\ude00\\u00e9\\\"\\\\\\/\\b\\f\\n\\r\\t\": 1}}"));
+    assert_string_equal(ERRS.e[0].code, "unknown_field");
+}
+
 /* A syntax error's place as line and column, worked by hand. */
 static void syntax_error_line_column(void **state)
 {
@@ -428,6 +470,8 @@ int main(void)
         cmocka_unit_test(conditions_ranges_and_lists),
         cmocka_unit_test(strictness),
         cmocka_unit_test(lexical),
+        cmocka_unit_test(number_grammar),
+        cmocka_unit_test(unicode_escapes),
         cmocka_unit_test(syntax_error_line_column),
         cmocka_unit_test(physics_errors_point_at_fields),
         cmocka_unit_test(sweep_limits),
