@@ -4159,9 +4159,10 @@ components:
           maximum: 89
         damping_speed:
           type: number
-          exclusiveMinimum: 0
+          minimum: 1
           maximum: 3000
-          description: m/s; default launch.rail_exit_speed, else conditions.alpha_mach.
+          description: m/s, 1 to 3000 (1 m/s is the least speed equ. 4.9 of the paper takes); default
+            launch.rail_exit_speed, else conditions.alpha_mach.
     request_launch:
       title: Launch conditions
       description: For the gust check at rail exit.
@@ -4174,9 +4175,10 @@ components:
           minimum: 0
           maximum: 100
         rail_exit_speed:
-          description: Vehicle speed at rail exit in m/s, 0 to 3000.
+          description: Vehicle speed at rail exit in m/s, 1 to 3000 (1 m/s is the least speed equ. 4.9
+            of the paper takes).
           type: number
-          minimum: 0
+          minimum: 1
           maximum: 3000
         gust_speed:
           description: 'Gust speed U of equ. 3.2 in m/s, 0 to 100, when a gust is stronger than the mean
@@ -4702,12 +4704,13 @@ components:
         mass properties and a surface finish. Every length is in the unit named by `units`, which is required
         (`missing_field` without it: a length without its unit is a guess), and every position is measured
         from the nose tip, aft positive. Unknown keys are an error (`unknown_field`). Each length is at
-        most 10 km (1e4 m) in magnitude and a roughness at most 1 cm, expressed in the declared unit (the
-        limits_* definitions, chosen by `units`); with `units` absent or not one of its values, only that
-        error is reported for the unit, and no length is judged against a limit. The daemon''s own rules
-        (diameters matching from one component to the next, fins on the body and not on the nose, CG inside
-        the vehicle, secant-ogive parameter at least R/L) are checked on top of it (`invalid_vehicle`
-        errors).'
+        most 10 km (1e4 m) in magnitude, a length that must be positive (a diameter, a chord, a span,
+        a thickness) at least 10 micrometres (1e-5 m: `invalid_vehicle`, rule `out_of_range`, below it),
+        and a roughness at most 1 cm, expressed in the declared unit (the limits_* definitions, chosen
+        by `units`); with `units` absent or not one of its values, only that error is reported for the
+        unit, and no length is judged against a limit. The daemon''s own rules (diameters matching from
+        one component to the next, fins on the body and not on the nose, CG inside the vehicle, secant-ogive
+        parameter at least R/L) are checked on top of it (`invalid_vehicle` errors).'
       type: object
       additionalProperties: false
       required:

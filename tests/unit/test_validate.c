@@ -73,6 +73,31 @@ static void sizes_must_be_finite_and_positive(void **state)
     expect_issue(&v, AERO_PART_MASS, 0, AERO_FIELD_PITCH_INERTIA, AERO_D_NOT_POSITIVE);
 }
 
+/* A positive length has a least value, AERO_LIMIT_LENGTH_MIN (1e-5 m): a
+ * span or chord of 1e-300 m passed and overflowed the fin formulas into a
+ * 500. 1e-5 m itself is accepted. */
+static void lengths_have_a_minimum(void **state)
+{
+    (void)state;
+    aero_vehicle v = alpha3();
+    v.fin_sets[0].span = 1e-300;
+    expect_issue(&v, AERO_PART_FIN_SET, 0, AERO_FIELD_SPAN, AERO_D_OUT_OF_RANGE);
+    v = alpha3();
+    v.fin_sets[0].root_chord = 9.9e-6;
+    expect_issue(&v, AERO_PART_FIN_SET, 0, AERO_FIELD_ROOT_CHORD, AERO_D_OUT_OF_RANGE);
+    v = alpha3();
+    v.fin_sets[0].tip_chord = 1e-300; /* 0 is a pointed tip; a speck is not */
+    expect_issue(&v, AERO_PART_FIN_SET, 0, AERO_FIELD_TIP_CHORD, AERO_D_OUT_OF_RANGE);
+    v = alpha3();
+    v.has_reference_diameter = true;
+    v.reference_diameter = 1e-300;
+    expect_issue(&v, AERO_PART_VEHICLE, 0, AERO_FIELD_REFERENCE_DIAMETER, AERO_D_OUT_OF_RANGE);
+    v = alpha3();
+    v.fin_sets[0].span = AERO_LIMIT_LENGTH_MIN;
+    size_t n = 99;
+    assert_int_equal(aero_validate(&v, NULL, &n), AERO_OK);
+}
+
 /* A delta fin (tip chord 0) is valid. */
 static void delta_fin_is_valid(void **state)
 {
@@ -388,6 +413,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(examples_are_valid),
         cmocka_unit_test(sizes_must_be_finite_and_positive),
+        cmocka_unit_test(lengths_have_a_minimum),
         cmocka_unit_test(delta_fin_is_valid),
         cmocka_unit_test(diameters_must_match),
         cmocka_unit_test(fins_must_sit_on_the_body),

@@ -142,6 +142,11 @@ typedef struct {
 /* Any length: far past any rocket, and it keeps every product of lengths
  * finite. Lengths may be given negative; the rules say which must be > 0. */
 #define AERO_LIMIT_LENGTH 1e4
+/* The smallest length that must be > 0 (a diameter, a chord, a span, a
+ * thickness): 10 micrometres, thinner than any fin, tube wall or coat of
+ * paint, and it keeps every ratio of lengths (at most 1e9) and its powers
+ * finite (a span of 1e-300 m made the fin formulas overflow). */
+#define AERO_LIMIT_LENGTH_MIN 1e-5
 /* Shape parameters, masses and inertias: a guard against absurd numbers;
  * the physical rules (aero_validate) are stricter. */
 #define AERO_LIMIT_SHAPE_PARAMETER 1e6
@@ -184,6 +189,10 @@ typedef struct {
  * amateur vehicle's. */
 #define AERO_LIMIT_WIND_SPEED 100.0
 #define AERO_LIMIT_RAIL_EXIT_SPEED 3000.0
+/* The least rail-exit and damping speed: equ. 4.9's own guard (V >= 1 m/s,
+ * AERO_STAB_DAMPING_MIN_SPEED); a speed of 1e-300 m/s made the restoring
+ * and damping moments underflow to 0/0. */
+#define AERO_LIMIT_SPEED_MIN AERO_STAB_DAMPING_MIN_SPEED
 /* Flight: peak altitude in metres (only compared with the jetstream's). */
 #define AERO_LIMIT_PEAK_ALTITUDE 1e6
 /* Margins in calibres, and the slender-vehicle length in calibres. */

@@ -204,7 +204,7 @@ static void launch_limits(checker *k, const aero_flight *f)
     if (f->has_wind_speed)
         within(k, path(P, 0, AERO_FIELD_WIND_SPEED), f->wind_speed, 0.0, AERO_LIMIT_WIND_SPEED);
     if (f->has_rail_exit_speed)
-        within(k, path(P, 0, AERO_FIELD_RAIL_EXIT_SPEED), f->rail_exit_speed, 0.0,
+        within(k, path(P, 0, AERO_FIELD_RAIL_EXIT_SPEED), f->rail_exit_speed, AERO_LIMIT_SPEED_MIN,
                AERO_LIMIT_RAIL_EXIT_SPEED);
     if (f->has_gust_speed)
         within(k, path(P, 0, AERO_FIELD_GUST_SPEED), f->gust_speed, 0.0, AERO_LIMIT_WIND_SPEED);
@@ -230,8 +230,8 @@ static void flight_limits(checker *k, const aero_flight *f, const aero_stability
              AERO_LIMIT_SLENDER_CALIBERS);
     positive(k, path(P, 0, AERO_FIELD_GUST_LIMIT), l->gust_limit_deg, AERO_LIMIT_GUST_LIMIT_DEG);
     if (f->has_damping_speed)
-        positive(k, path(P, 0, AERO_FIELD_DAMPING_SPEED), f->damping_speed,
-                 AERO_LIMIT_DAMPING_SPEED);
+        within(k, path(P, 0, AERO_FIELD_DAMPING_SPEED), f->damping_speed, AERO_LIMIT_SPEED_MIN,
+               AERO_LIMIT_DAMPING_SPEED);
 }
 
 /* ---- Rules across inputs ------------------------------------------------ */

@@ -47,6 +47,21 @@ static bool check_size(sink *s, aero_part part, size_t index, aero_field field, 
     return true;
 }
 
+/* A length that must be > 0 (or >= 0 when zero_ok): finite, and not below
+ * AERO_LIMIT_LENGTH_MIN when positive. */
+static bool check_length(sink *s, aero_part part, size_t index, aero_field field, double v,
+                         bool zero_ok)
+{
+    if (!check_size(s, part, index, field, v, zero_ok))
+        return false;
+    if (v > 0.0 && v < AERO_LIMIT_LENGTH_MIN) {
+        report(s, part, index, field, AERO_D_OUT_OF_RANGE, v, AERO_LIMIT_LENGTH_MIN,
+               AERO_LIMIT_LENGTH);
+        return false;
+    }
+    return true;
+}
+
 static bool check_range(sink *s, aero_part part, size_t index, aero_field field, double v,
                         double lo, double hi)
 {
@@ -142,8 +157,8 @@ static bool check_nose(sink *s, const aero_nose *n)
                AERO_NOSE_SHAPE_COUNT - 1);
         return false;
     }
-    ok &= check_size(s, AERO_PART_NOSE, 0, AERO_FIELD_LENGTH, n->length, false);
-    ok &= check_size(s, AERO_PART_NOSE, 0, AERO_FIELD_DIAMETER, n->diameter, false);
+    ok &= check_length(s, AERO_PART_NOSE, 0, AERO_FIELD_LENGTH, n->length, false);
+    ok &= check_length(s, AERO_PART_NOSE, 0, AERO_FIELD_DIAMETER, n->diameter, false);
     return check_shape_parameter(s, AERO_PART_NOSE, 0, n, ok) && ok;
 }
 
@@ -167,14 +182,14 @@ static bool check_body(sink *s, const aero_vehicle *v, double *length)
     for (size_t i = 0; i < v->n_body; ++i) {
         const aero_body *b = &v->body[i];
         bool tube = b->type == AERO_BODY_TUBE;
-        lengths_ok &= check_size(s, AERO_PART_BODY, i, AERO_FIELD_LENGTH, b->length, false);
+        lengths_ok &= check_length(s, AERO_PART_BODY, i, AERO_FIELD_LENGTH, b->length, false);
         total += b->length;
-        bool fd = check_size(s, AERO_PART_BODY, i,
-                             tube ? AERO_FIELD_DIAMETER : AERO_FIELD_FORE_DIAMETER,
-                             b->fore_diameter, false);
+        bool fd = check_length(s, AERO_PART_BODY, i,
+                               tube ? AERO_FIELD_DIAMETER : AERO_FIELD_FORE_DIAMETER,
+                               b->fore_diameter, false);
         bool ad = tube ? fd
-                       : check_size(s, AERO_PART_BODY, i, AERO_FIELD_AFT_DIAMETER, b->aft_diameter,
-                                    false);
+                       : check_length(s, AERO_PART_BODY, i, AERO_FIELD_AFT_DIAMETER,
+                                      b->aft_diameter, false);
         ok &= fd && ad;
         ok &= check_profile(s, i, b, fd && ad && b->length > 0.0);
         if (tube && fd && !same_diameter(b->fore_diameter, b->aft_diameter)) {
@@ -340,10 +355,10 @@ static void check_planform(sink *s, const aero_fin_set *f, size_t i, double *roo
         report(s, P, i, AERO_FIELD_POINTS, AERO_D_NOT_FOR_PLANFORM, (double)f->n_points, 0, 0);
     switch (f->planform) {
     case AERO_PLANFORM_TRAPEZOIDAL: {
-        if (check_size(s, P, i, AERO_FIELD_ROOT_CHORD, f->root_chord, false))
+        if (check_length(s, P, i, AERO_FIELD_ROOT_CHORD, f->root_chord, false))
             *root_chord = f->root_chord;
-        check_size(s, P, i, AERO_FIELD_TIP_CHORD, f->tip_chord, true);
-        check_size(s, P, i, AERO_FIELD_SPAN, f->span, false);
+        check_length(s, P, i, AERO_FIELD_TIP_CHORD, f->tip_chord, true);
+        check_length(s, P, i, AERO_FIELD_SPAN, f->span, false);
         if (f->sweep_kind == AERO_SWEEP_ANGLE) {
             /* Open interval: +-90 degrees is an infinitely long leading edge. */
             double lim = 89.0 * AERO_PI / 180.0;
@@ -356,8 +371,8 @@ static void check_planform(sink *s, const aero_fin_set *f, size_t i, double *roo
     case AERO_PLANFORM_ELLIPTICAL: {
         /* Root chord and span; the tip is a point above the root's
          * mid-chord (OpenRocket's ellipse). */
-        bool root = check_size(s, P, i, AERO_FIELD_ROOT_CHORD, f->root_chord, false);
-        bool span = check_size(s, P, i, AERO_FIELD_SPAN, f->span, false);
+        bool root = check_length(s, P, i, AERO_FIELD_ROOT_CHORD, f->root_chord, false);
+        bool span = check_length(s, P, i, AERO_FIELD_SPAN, f->span, false);
         check_derived(s, i, AERO_FIELD_TIP_CHORD, f->tip_chord, 0.0);
         if (root && span)
             check_derived_sweep(s, f, i, 0.5 * f->root_chord, f->span);
@@ -390,7 +405,7 @@ static void check_fin_set(sink *s, const aero_vehicle *v, size_t i, double lengt
     double cr;
     check_planform(s, f, i, &cr);
     if (f->has_thickness)
-        check_size(s, P, i, AERO_FIELD_THICKNESS, f->thickness, false);
+        check_length(s, P, i, AERO_FIELD_THICKNESS, f->thickness, false);
     if (!isfinite(f->position)) {
         report(s, P, i, AERO_FIELD_POSITION, AERO_D_NOT_FINITE, f->position, 0, 0);
         return;
@@ -435,8 +450,8 @@ aero_status aero_validate(const aero_vehicle *v, aero_diags *out, size_t *n_issu
     double length;
     check_body(&s, v, &length);
     if (v->has_reference_diameter)
-        check_size(&s, AERO_PART_VEHICLE, 0, AERO_FIELD_REFERENCE_DIAMETER, v->reference_diameter,
-                   false);
+        check_length(&s, AERO_PART_VEHICLE, 0, AERO_FIELD_REFERENCE_DIAMETER, v->reference_diameter,
+                     false);
     /* A body alone is a valid vehicle: it is analysed, and the stability
      * verdict says why it fails (NO_FINS). */
     if (v->n_fin_sets > AERO_MAX_FIN_SETS)
