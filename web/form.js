@@ -67,7 +67,7 @@ export class VehicleForm {
     for (const [k, v] of Object.entries(value)) {
       const child = join(pointer, k);
       if (k === "type" && info.variants && info.variants.length) fields.append(this.variantField(v, child, info.variants));
-      else fields.append(this.node(v, child, words(k), info.required.includes(k)));
+      else fields.append(this.node(v, child, words(k), (info.required || []).includes(k)));
     }
     const box = el("fieldset", { id: fieldId(pointer), tabindex: "-1", "aria-describedby": errorId(pointer) }, legend, fields,
       el("p", { id: errorId(pointer), class: "field-error", role: "alert" }));

@@ -131,6 +131,22 @@ def check_bad_field(b, port, doc):
     assert b.evaluate("document.querySelectorAll('[aria-invalid]').length") == 0
 
 
+def check_unknown_object(b, port, doc):
+    """A key the schema does not know, holding an object, typed into the JSON
+    view: the form still draws it, and the API's error shows at it."""
+    odd = copy.deepcopy(doc)
+    odd["vehicle"]["colour"] = {"shade": "red"}
+    code, err = api(port, "/v1/analyze", odd)
+    assert code == 400 and err["error"]["pointer"] == "/vehicle/colour", err
+    b.evaluate("document.getElementById('json-view').open = true")
+    b.type_into("json", json.dumps(odd, indent=2))
+    shown = b.wait_for("document.getElementById('e:/vehicle/colour') &&"
+                       " document.getElementById('e:/vehicle/colour').textContent", 10,
+                       "the unknown key's error")
+    assert err["error"]["message"] in shown, (shown, err["error"]["message"])
+    enter_vehicle(b, doc)
+
+
 def check_form_edit(b, port, doc):
     """A form field edited: the JSON view holds the new value and the
     figures are the API's for the edited request."""
@@ -246,6 +262,7 @@ def test_page(binary, source, artefacts, chromium):
         assert b.errors == [], b.errors
         enter_vehicle(b, known)
         check_bad_field(b, d.port, known)
+        check_unknown_object(b, d.port, known)
         unexpected = [e for e in b.errors if not EXPECTED_400.match(e)]
         assert unexpected == [], unexpected
         check_phone(b, artefacts)
