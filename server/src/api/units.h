@@ -16,7 +16,8 @@ const aerod_unit *aerod_unit_find(const char *name);
 /* The unit of names[0..n) a misspelt units value most likely meant: the
  * unit a word names ("millimetres", "Inches"), else aerod_suggest's. */
 const char *aerod_unit_suggest(const char *given, const char *const *names, size_t n);
-/* Metres, the default. */
+/* Metres: the reader's unit until the request names its own (vehicle.units
+ * is required, so no analysis runs on it unasked). */
 const aerod_unit *aerod_unit_default(void);
 
 /* The sizes of real rockets, in metres, against which a vehicle's size
@@ -24,7 +25,9 @@ const aerod_unit *aerod_unit_default(void);
  * smallest flown models, such as a half-scale Estes Mosquito 54 mm long and
  * 7 mm across ("The Gnat", amateurgeek.blogspot.com, 2009), with margin.
  * Upper: the largest amateur vehicles, such as Copenhagen Suborbitals'
- * Spica, about 13 m long and 0.95 m across, with margin. */
+ * Spica: 955 mm across and about 13 m tall in its 2015 preliminary design
+ * (aerospaceblog.wordpress.com, 2015-01-04), 15 to 18 m long and about 1 m
+ * across in 2019 (rapidus.se, 2019-02-06); 20 m and 1.5 m leave margin. */
 #define AEROD_PLAUSIBLE_LENGTH_MIN 0.05
 #define AEROD_PLAUSIBLE_LENGTH_MAX 20.0
 #define AEROD_PLAUSIBLE_DIAMETER_MIN 0.005
