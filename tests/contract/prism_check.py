@@ -28,6 +28,8 @@ START_SECONDS = 60
 ROUTES = ("/v1/analyze", "/v1/analyze?include=summary,at_mach&min_severity=info",
           "/v1/validate", "/v1/check", "/v1/render")
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "daemon"))
+from harness import Daemon  # noqa: E402
 from tally import check as tally_check, finish  # noqa: E402
 
 
@@ -39,18 +41,6 @@ def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
-
-
-def start_aerod():
-    p = subprocess.Popen([AEROD, "serve", "--port", "0", "--quiet", "--cors-origin",
-                          "https://calc.example"], stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 10
-    while time.monotonic() < deadline:
-        m = re.search(r"listening on \S+:(\d+)", p.stderr.readline())
-        if m:
-            return p, int(m.group(1))
-    p.kill()
-    raise SystemExit("aerod did not start")
 
 
 def start_prism(spec, upstream):
@@ -99,7 +89,8 @@ def curl(cmd, port):
 
 
 def main():
-    daemon, upstream = start_aerod()
+    daemon = Daemon(AEROD, ["--quiet", "--cors-origin", "https://calc.example"])
+    upstream = daemon.port
     prism = broken = None
     try:
         prism, port = start_prism(ROOT / "openapi.yaml", upstream)
@@ -135,8 +126,7 @@ def main():
             if p:
                 p.kill()
                 p.wait()
-        daemon.terminate()
-        daemon.wait(timeout=15)
+        daemon.stop()
     finish()
 
 
