@@ -3671,6 +3671,7 @@ components:
       - too_many_fins_at_station
       - fin_beyond_vehicle
       - longer_than_body
+      - no_fin_thickness
     geometry:
       title: Vehicle geometry
       description: 'The `vehicle` block of the analyze and validate replies: the geometry derived from
@@ -4438,6 +4439,16 @@ components:
           maximum: 3000
           description: m/s, 1 to 3000 (1 m/s is the least speed equ. 4.9 of the paper takes); default
             launch.rail_exit_speed, else conditions.alpha_mach.
+        verdict_margin:
+          description: 'Which margin the margin thresholds (min_margin_calibers, the recommended margin)
+            apply to: `worst_case` (the default), the nominal margin less its combined band (the method''s
+            error and vehicle.tolerances, docs/uncertainty.md), or `nominal`. `aerod check --nominal`
+            sets `nominal`.'
+          type: string
+          enum:
+          - worst_case
+          - nominal
+          default: worst_case
     request_launch:
       title: Launch conditions
       description: For the gust check at rail exit.
@@ -5071,6 +5082,40 @@ components:
             height:
               description: Height above the body, in the length unit.
               $ref: '#/components/schemas/vehicle_positive_length'
+        tolerances:
+          title: Tolerances
+          description: 'The design''s own tolerances, for the margins'' uncertainty (docs/uncertainty.md):
+            each a half-width, in the length unit, 0 to 0.1 m (`out_of_range` beyond it, in the declared
+            unit), 0 or absent = not given. `cg` applies to every CG position; `fin_position`, `fin_span`
+            and `fin_thickness` to every fin set together (one shared error, as from one jig); `fin_thickness`
+            needs a fin set with a thickness (`invalid_vehicle`, rule `no_fin_thickness`). They are propagated
+            linearly to the CP and the static margin and combined with the method''s band by root-sum-square
+            (`stability.uncertainty`). There is no mass tolerance: the static margin depends on the CG,
+            not on the mass.'
+          type: object
+          additionalProperties: false
+          properties:
+            cg:
+              description: Of every CG position (the launch CG, the burnout CG, flight.cg_positions).
+                In the length unit.
+              type: number
+              minimum: 0
+              maximum: 10000000
+            fin_position:
+              description: Of the root leading edge's station, every fin set together. In the length unit.
+              type: number
+              minimum: 0
+              maximum: 10000000
+            fin_span:
+              description: Of the span, every fin set together. In the length unit.
+              type: number
+              minimum: 0
+              maximum: 10000000
+            fin_thickness:
+              description: Of the thickness, every fin set with a thickness together. In the length unit.
+              type: number
+              minimum: 0
+              maximum: 10000000
       allOf:
       - anyOf:
         - allOf:
@@ -5290,7 +5335,7 @@ components:
             sweep_angle_deg: false
     vehicle_limits_cm:
       description: 'With units cm: every length at most 1000000 cm in magnitude (1e4 m), a roughness at
-        most 1 cm (1 cm).'
+        most 1 cm (1 cm), a tolerance at most 10 cm (0.1 m).'
       properties:
         reference_diameter:
           maximum: 1000000
@@ -5342,9 +5387,19 @@ components:
           properties:
             roughness:
               maximum: 1
+        tolerances:
+          properties:
+            cg:
+              maximum: 10
+            fin_position:
+              maximum: 10
+            fin_span:
+              maximum: 10
+            fin_thickness:
+              maximum: 10
     vehicle_limits_ft:
       description: 'With units ft: every length at most 32808.39895 ft in magnitude (1e4 m), a roughness
-        at most 0.03280839895 ft (1 cm).'
+        at most 0.03280839895 ft (1 cm), a tolerance at most 0.3280839895 ft (0.1 m).'
       properties:
         reference_diameter:
           maximum: 32808.39895013123
@@ -5396,9 +5451,19 @@ components:
           properties:
             roughness:
               maximum: 0.03280839895013123
+        tolerances:
+          properties:
+            cg:
+              maximum: 0.32808398950131235
+            fin_position:
+              maximum: 0.32808398950131235
+            fin_span:
+              maximum: 0.32808398950131235
+            fin_thickness:
+              maximum: 0.32808398950131235
     vehicle_limits_in:
       description: 'With units in: every length at most 393700.7874 in in magnitude (1e4 m), a roughness
-        at most 0.3937007874 in (1 cm).'
+        at most 0.3937007874 in (1 cm), a tolerance at most 3.937007874 in (0.1 m).'
       properties:
         reference_diameter:
           maximum: 393700.78740157484
@@ -5450,9 +5515,19 @@ components:
           properties:
             roughness:
               maximum: 0.3937007874015748
+        tolerances:
+          properties:
+            cg:
+              maximum: 3.9370078740157486
+            fin_position:
+              maximum: 3.9370078740157486
+            fin_span:
+              maximum: 3.9370078740157486
+            fin_thickness:
+              maximum: 3.9370078740157486
     vehicle_limits_m:
       description: 'With units m: every length at most 10000 m in magnitude (1e4 m), a roughness at most
-        0.01 m (1 cm).'
+        0.01 m (1 cm), a tolerance at most 0.1 m.'
       properties:
         reference_diameter:
           maximum: 10000
@@ -5504,9 +5579,19 @@ components:
           properties:
             roughness:
               maximum: 0.01
+        tolerances:
+          properties:
+            cg:
+              maximum: 0.1
+            fin_position:
+              maximum: 0.1
+            fin_span:
+              maximum: 0.1
+            fin_thickness:
+              maximum: 0.1
     vehicle_limits_mm:
       description: 'With units mm: every length at most 10000000 mm in magnitude (1e4 m), a roughness
-        at most 10 mm (1 cm).'
+        at most 10 mm (1 cm), a tolerance at most 100 mm (0.1 m).'
       properties:
         reference_diameter:
           maximum: 10000000
@@ -5558,6 +5643,16 @@ components:
           properties:
             roughness:
               maximum: 10
+        tolerances:
+          properties:
+            cg:
+              maximum: 100
+            fin_position:
+              maximum: 100
+            fin_span:
+              maximum: 100
+            fin_thickness:
+              maximum: 100
     vehicle_mass:
       title: Mass properties
       description: Optional mass properties. With `cg` the reply carries static margins; with `cg_burnout`

@@ -31,6 +31,7 @@ import test_render  # noqa: E402
 import test_routes  # noqa: E402
 import test_shutdown  # noqa: E402
 import test_summary  # noqa: E402
+import test_uncertainty  # noqa: E402
 import test_web  # noqa: E402
 
 SUITE_SECONDS = 150
@@ -91,7 +92,7 @@ def main(argv):
     suite = []
     for module in (test_config, test_routes, test_web, test_summary, test_csv, test_proportions,
                    test_protocol, test_hostile, test_import, test_memory, test_shutdown,
-                   test_deadlines, test_operations):
+                   test_deadlines, test_operations, test_uncertainty):
         suite += module.tests(ctx)
     suite += test_render.tests(ctx)
     suite.append(("test_shared_daemon_exits_0", test_shared_daemon_exits_0))

@@ -542,6 +542,33 @@ static aero_case alpha3_case(void)
     return c;
 }
 
+/* Issue 15: each tolerance in [0, AERO_LIMIT_TOLERANCE = 0.1 m], and a
+ * thickness tolerance only with a fin thickness. */
+static void tolerances_have_limits(void **state)
+{
+    (void)state;
+    aero_case c = alpha3_case();
+    aero_diag d[32];
+    size_t n;
+    c.tolerances = (aero_tolerances){.cg = 0.1, .fin_position = 0.1, .fin_span = 0.1};
+    assert_int_equal(prepare_with(&c, d, &n), AERO_OK);
+    c.tolerances = (aero_tolerances){.cg = 0.1000001, .fin_span = -1e-9};
+    assert_int_equal(prepare_with(&c, d, &n), AERO_E_INVALID);
+    assert_int_equal(n, 2);
+    const aero_diag *e = find_diag(d, n, AERO_D_LIMIT, AERO_PART_TOLERANCES, 0, AERO_FIELD_CG);
+    assert_non_null(e);
+    assert_exact(e->hi, 0.1);
+    assert_non_null(find_diag(d, n, AERO_D_LIMIT, AERO_PART_TOLERANCES, 0, AERO_FIELD_FIN_SPAN));
+    c.tolerances = (aero_tolerances){.fin_thickness = 0.0005};
+    c.vehicle.fin_sets[0].has_thickness = false;
+    assert_int_equal(prepare_with(&c, d, &n), AERO_E_INVALID);
+    assert_non_null(find_diag(d, n, AERO_D_NO_FIN_THICKNESS, AERO_PART_TOLERANCES, 0,
+                              AERO_FIELD_FIN_THICKNESS));
+    c.vehicle.fin_sets[0].has_thickness = true;
+    c.vehicle.fin_sets[0].thickness = 0.002;
+    assert_int_equal(prepare_with(&c, d, &n), AERO_OK);
+}
+
 /* Issue 14: a 10 m launch lug on the 24 mm Alpha III (CD 808) and 16 rail
  * buttons of 200 mm (CD 1698): longer than its body, 0.30 - 0.07 = 0.23 m,
  * the buttons in their row 16 x 0.2 = 3.2 m. */
@@ -711,6 +738,7 @@ int main(void)
         cmocka_unit_test(fins_around_one_station),
         cmocka_unit_test(fins_within_reach_of_the_vehicle),
         cmocka_unit_test(fittings_along_the_body),
+        cmocka_unit_test(tolerances_have_limits),
         cmocka_unit_test(proportionate_examples),
         cmocka_unit_test(roughness_against_the_diameter),
         cmocka_unit_test(launch_guides_against_the_body),

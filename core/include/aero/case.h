@@ -112,6 +112,9 @@ typedef struct {
     double gust_limit_deg;
     double windy_wind_speed;        /* m/s */
     double jetstream_altitude;      /* m */
+    /* The margin thresholds apply to the nominal margin instead of the
+     * worst case (nominal less its band, aero/uncertainty.h). */
+    bool nominal_margin;
 } aero_stability_limits;
 
 /* The defaults above; a flight with stage 1 and nothing else. */
@@ -313,7 +316,8 @@ typedef struct {
 /* The design's own tolerances (docs/uncertainty.md): half-widths of a
  * band, in metres, 0 = not given. The fin tolerances apply to every fin set
  * together (one error shared by all sets, as from one jig). Each is at most
- * AERO_LIMIT_TOLERANCE. */
+ * AERO_LIMIT_TOLERANCE (AERO_PART_TOLERANCES diagnostics); a thickness
+ * tolerance needs a fin set with a thickness. */
 typedef struct {
     double cg;                    /* every CG position */
     double fin_position;          /* the root leading edge's station */

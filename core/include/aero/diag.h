@@ -28,7 +28,8 @@ typedef enum {
     AERO_PART_CONDITIONS,   /* index: the point of a Mach or angle list */
     AERO_PART_CALIBRATION,  /* conditions.drag_calibration */
     AERO_PART_LAUNCH,
-    AERO_PART_FLIGHT        /* index: the CG position of cg_positions */
+    AERO_PART_FLIGHT,       /* index: the CG position of cg_positions */
+    AERO_PART_TOLERANCES    /* vehicle.tolerances; index unused */
 } aero_part;
 
 /* The field of that part; NONE is the part as a whole. */
@@ -83,7 +84,10 @@ typedef enum {
     AERO_FIELD_SLENDER_CALIBERS,
     AERO_FIELD_GUST_LIMIT,
     AERO_FIELD_DAMPING_SPEED,
-    AERO_FIELD_UNITS              /* the vehicle's length unit (the caller's: the core is SI) */
+    AERO_FIELD_UNITS,             /* the vehicle's length unit (the caller's: the core is SI) */
+    AERO_FIELD_FIN_POSITION,      /* tolerances: every fin set's position */
+    AERO_FIELD_FIN_SPAN,
+    AERO_FIELD_FIN_THICKNESS
 } aero_field;
 
 /* An input of the case: part, index, field, and for a field that is a list
@@ -124,6 +128,7 @@ typedef enum {
     AERO_D_FINS_CROWDED,          /* more than AERO_MAX_FINS fins around one station (value) */
     AERO_D_FIN_BEYOND_VEHICLE,    /* a fin reaching beyond [lo, hi] (value: its x) */
     AERO_D_LONGER_THAN_BODY,      /* a fitting longer than the body (value vs hi) */
+    AERO_D_NO_FIN_THICKNESS,      /* a thickness tolerance while no fin set has a thickness */
     /* The methods' applicability notes. */
     AERO_D_TABLE_CLAMPED,         /* an input lay outside a data table: held at its edge */
     AERO_D_NOSE_FINENESS,         /* L_N/d outside an ESDU sheet's range */

@@ -15,14 +15,14 @@
 
 aero_stability_limits aero_stability_default_limits(void)
 {
-    aero_stability_limits l = {AERO_STAB_MIN_MARGIN,
-                               false,
-                               0.0,
-                               AERO_STAB_WEATHERCOCK,
-                               AERO_STAB_SLENDER_CALIBERS,
-                               AERO_STAB_GUST_LIMIT_DEG,
-                               AERO_STAB_WINDY_WIND_SPEED,
-                               AERO_STAB_JETSTREAM_ALTITUDE};
+    aero_stability_limits l = {
+        .min_margin = AERO_STAB_MIN_MARGIN,
+        .weathercock = AERO_STAB_WEATHERCOCK,
+        .slender_calibers = AERO_STAB_SLENDER_CALIBERS,
+        .gust_limit_deg = AERO_STAB_GUST_LIMIT_DEG,
+        .windy_wind_speed = AERO_STAB_WINDY_WIND_SPEED,
+        .jetstream_altitude = AERO_STAB_JETSTREAM_ALTITUDE,
+    };
     return l;
 }
 

@@ -170,6 +170,15 @@ static void vehicle_limits(checker *k, const aero_case *c)
     fitting_limits(k, &c->fittings);
 }
 
+static void tolerance_limits(checker *k, const aero_tolerances *t)
+{
+    aero_part P = AERO_PART_TOLERANCES;
+    within(k, path(P, 0, AERO_FIELD_CG), t->cg, 0.0, AERO_LIMIT_TOLERANCE);
+    within(k, path(P, 0, AERO_FIELD_FIN_POSITION), t->fin_position, 0.0, AERO_LIMIT_TOLERANCE);
+    within(k, path(P, 0, AERO_FIELD_FIN_SPAN), t->fin_span, 0.0, AERO_LIMIT_TOLERANCE);
+    within(k, path(P, 0, AERO_FIELD_FIN_THICKNESS), t->fin_thickness, 0.0, AERO_LIMIT_TOLERANCE);
+}
+
 static void condition_limits(checker *k, const aero_conditions *s)
 {
     aero_part P = AERO_PART_CONDITIONS;
@@ -286,12 +295,27 @@ static void fitting_rules(checker *k, const aero_case *c)
                     path(AERO_PART_RAIL_BUTTONS, 0, AERO_FIELD_DIAMETER), row, 0.0, body);
 }
 
+/* A thickness tolerance perturbs the sets that have a thickness: without
+ * one it would be silently ignored. */
+static void tolerance_rules(checker *k, const aero_case *c)
+{
+    const aero_vehicle *v = &c->vehicle;
+    bool thick = false;
+    for (size_t i = 0; i < v->n_fin_sets; ++i)
+        thick |= v->fin_sets[i].has_thickness;
+    if (c->tolerances.fin_thickness > 0.0 && !thick)
+        aeroi_error(k, AERO_D_NO_FIN_THICKNESS,
+                    path(AERO_PART_TOLERANCES, 0, AERO_FIELD_FIN_THICKNESS),
+                    c->tolerances.fin_thickness, 0.0, 0.0);
+}
+
 size_t aero_case_check_limits(const aero_case *c, aero_diags *diags)
 {
     if (!c)
         return 0;
     checker k = {diags, 0};
     vehicle_limits(&k, c);
+    tolerance_limits(&k, &c->tolerances);
     condition_limits(&k, &c->conditions);
     launch_limits(&k, &c->flight);
     flight_limits(&k, &c->flight, &c->limits);
@@ -312,6 +336,8 @@ static size_t validate(const aero_case *c, aero_diags *diags)
         nozzle_rules(&k, c);
     if (k.n == 0)
         fitting_rules(&k, c);
+    if (k.n == 0)
+        tolerance_rules(&k, c);
     return k.n;
 }
 

@@ -28,6 +28,7 @@ static const char *const NAMES[AERO_D_COUNT] = {
     [AERO_D_FINS_CROWDED] = "too_many_fins_at_station",
     [AERO_D_FIN_BEYOND_VEHICLE] = "fin_beyond_vehicle",
     [AERO_D_LONGER_THAN_BODY] = "longer_than_body",
+    [AERO_D_NO_FIN_THICKNESS] = "no_fin_thickness",
     [AERO_D_TABLE_CLAMPED] = "TABLE_CLAMPED",
     [AERO_D_NOSE_FINENESS] = "NOSE_FINENESS_OUT_OF_RANGE",
     [AERO_D_BODY_LENGTH] = "BODY_LENGTH_OUT_OF_RANGE",

@@ -257,6 +257,20 @@ static void read_surface(walk *w, const cJSON *obj, const aerod_unit *u, aero_fi
     }
 }
 
+/* The design's tolerances, lengths in the vehicle's unit (their limits
+ * are the core's). */
+static void read_tolerances(walk *w, const cJSON *obj, const aerod_unit *u, aero_tolerances *t)
+{
+    static const char *const K[] = {"cg", "fin_position", "fin_span", "fin_thickness"};
+    const cJSON *f[N(K)];
+    if (!walk_object(w, obj, K, N(K), f))
+        return;
+    aerod_read_length(w, f[0], "cg", false, u, &t->cg);
+    aerod_read_length(w, f[1], "fin_position", false, u, &t->fin_position);
+    aerod_read_length(w, f[2], "fin_span", false, u, &t->fin_span);
+    aerod_read_length(w, f[3], "fin_thickness", false, u, &t->fin_thickness);
+}
+
 /* An array of components, each read by one function. */
 typedef void (*item_reader)(walk *, const cJSON *, const aerod_unit *, void *item);
 
@@ -304,8 +318,8 @@ static void rd_fins(walk *w, const cJSON *o, const aerod_unit *u, void *it)
 
 /* The vehicle's fields, in the order read_vehicle reads them. */
 static const char *const VEHICLE_KEYS[] = {
-    "name", "units",   "reference_diameter",   "nose",       "body",        "fin_sets",
-    "mass", "surface", "nozzle_exit_diameter", "launch_lug", "rail_buttons"};
+    "name", "units",   "reference_diameter",   "nose",       "body",         "fin_sets",
+    "mass", "surface", "nozzle_exit_diameter", "launch_lug", "rail_buttons", "tolerances"};
 
 static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
 {
@@ -356,6 +370,7 @@ static void read_vehicle(walk *w, const cJSON *obj, aerod_request *r)
                                         &fit->nozzle_exit_diameter);
     MEMBER(w, f[9], "launch_lug", aerod_read_launch_lug(w, f[9], u, fit));
     MEMBER(w, f[10], "rail_buttons", aerod_read_rail_buttons(w, f[10], u, fit));
+    MEMBER(w, f[11], "tolerances", read_tolerances(w, f[11], u, &r->c.tolerances));
 }
 
 /* A sweep: a list of numbers, or a range {from, to, step} within [lo, hi]
@@ -507,8 +522,10 @@ static void read_flight(walk *w, const cJSON *obj, aerod_request *r)
                                     "weathercock_calibers",
                                     "slender_calibers",
                                     "gust_limit_deg",
-                                    "damping_speed"};
+                                    "damping_speed",
+                                    "verdict_margin"};
     static const char *const PROFILES[] = {"calm", "windy", "jetstream", "transonic"};
+    static const char *const MARGINS[] = {"worst_case", "nominal"};
     const cJSON *f[N(K)];
     if (!walk_object(w, obj, K, N(K), f))
         return;
@@ -533,6 +550,9 @@ static void read_flight(walk *w, const cJSON *obj, aerod_request *r)
     walk_real(w, f[8], "slender_calibers", false, &l->slender_calibers);
     walk_real(w, f[9], "gust_limit_deg", false, &l->gust_limit_deg);
     fl->has_damping_speed = walk_real(w, f[10], "damping_speed", false, &fl->damping_speed);
+    size_t margin;
+    if (walk_enum(w, f[11], "verdict_margin", false, MARGINS, N(MARGINS), &margin))
+        l->nominal_margin = margin == 1;
 }
 
 /* With shape or type errors the core cannot take the case, but the limits of

@@ -64,6 +64,9 @@ const char *aerod_field_name(aero_field f)
     case AERO_FIELD_GUST_LIMIT: return "gust_limit_deg";
     case AERO_FIELD_DAMPING_SPEED: return "damping_speed";
     case AERO_FIELD_UNITS: return "units";
+    case AERO_FIELD_FIN_POSITION: return "fin_position";
+    case AERO_FIELD_FIN_SPAN: return "fin_span";
+    case AERO_FIELD_FIN_THICKNESS: return "fin_thickness";
     }
     return "";
 }
@@ -84,6 +87,7 @@ static int part_prefix(aero_path at, char *buf, size_t cap)
     case AERO_PART_CALIBRATION: return snprintf(buf, cap, "/conditions/drag_calibration");
     case AERO_PART_LAUNCH: return snprintf(buf, cap, "/launch");
     case AERO_PART_FLIGHT: return snprintf(buf, cap, "/flight");
+    case AERO_PART_TOLERANCES: return snprintf(buf, cap, "/vehicle/tolerances");
     }
     return snprintf(buf, cap, "%s", "");
 }
@@ -157,6 +161,9 @@ static const char *rule_text(aero_code r)
     case AERO_D_FIN_BEYOND_VEHICLE:
         return "puts the fin further beyond the nose tip or the aft end than the vehicle is long";
     case AERO_D_LONGER_THAN_BODY: return "is longer than the body it lies along";
+    case AERO_D_NO_FIN_THICKNESS:
+        return "is a tolerance on the fins' thickness, but no fin set has a thickness: give "
+               "the fin sets' thickness or leave it out";
     default: break;
     }
     return "is invalid";
@@ -274,6 +281,7 @@ static void detail(const aero_diag *is, const aerod_unit *u, char *buf, size_t c
         snprintf(buf, cap, " (it meets the edge from point %.0f)", is->value);
         break;
     case AERO_D_MISSING:
+    case AERO_D_NO_FIN_THICKNESS:
     case AERO_D_NOT_FOR_PLANFORM: buf[0] = '\0'; break;
     default: snprintf(buf, cap, " (got %g%s%s)", v, sp, ut); break;
     }
