@@ -3672,6 +3672,7 @@ components:
       - fin_beyond_vehicle
       - longer_than_body
       - no_fin_thickness
+      - tolerance_not_propagated
     geometry:
       title: Vehicle geometry
       description: 'The `vehicle` block of the analyze and validate replies: the geometry derived from

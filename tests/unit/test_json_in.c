@@ -24,7 +24,7 @@ static bool accept(const char *text)
     if (!parse(text))
         return false;
     aerod_analysis *a = NULL;
-    int status = aerod_analysis_run(AEROD_RUN_VALIDATE, &REQ, &a, &ERRS);
+    int status = aerod_analysis_run(AEROD_RUN_VALIDATE, &REQ, false, &a, &ERRS);
     aerod_analysis_free(a);
     return status == 0;
 }

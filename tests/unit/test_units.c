@@ -55,7 +55,7 @@ static const aero_diag *analyse(const char *text, aerod_analysis **a)
 {
     aerod_api_limits lim = aerod_api_default_limits();
     assert_true(aerod_parse_request(text, strlen(text), &lim, &REQ, &ERRS));
-    assert_int_equal(aerod_analysis_run(AEROD_RUN_VALIDATE, &REQ, a, &ERRS), 0);
+    assert_int_equal(aerod_analysis_run(AEROD_RUN_VALIDATE, &REQ, false, a, &ERRS), 0);
     for (size_t i = 0; i < (*a)->diags.n; ++i)
         if ((*a)->diags.items[i].code == AERO_D_UNITS_SUSPECT)
             return &(*a)->diags.items[i];

@@ -39,6 +39,9 @@ AERO_API aero_margin_range aero_suggested_margin(aero_profile p, int stage);
 /* "calm", "windy", "jetstream", "transonic"; "unknown" otherwise. */
 AERO_API const char *aero_profile_name(aero_profile p);
 
+struct aero_uncertainty_summary; /* aero/uncertainty.h */
+struct aero_unc_point;
+
 /* The other methods' results the analysis reads. mach[] and alpha[] may be
  * empty (n = 0); alpha[] are at setup->alpha_mach. */
 typedef struct {
@@ -205,7 +208,17 @@ typedef struct {
     aero_cg_stability cg[AERO_STAB_MAX_CG];
     aero_stab_gust gust;
     aero_damping damping;
+    /* The margin the thresholds applied to: the uncertainty's worst case
+     * (or its nominal minimum, limits.nominal_margin) at point used_point
+     * of it, or min.calibers without an uncertainty. */
+    bool has_uncertainty;
+    double margin_used;
+    size_t used_point;
 } aero_stability_result;
+
+/* The suggested margin for p's flight and thresholds (section 4): what
+ * aero_stability_analyze reports as rec. */
+AERO_API aero_stab_recommendation aero_stability_recommend(const aero_prepared *p);
 
 /* Runs every rule, adding each finding (a reason of the verdict) to diags
  * (which may be NULL), errors first. AERO_E_ARG for a NULL pointer or an input whose vehicle,
@@ -215,6 +228,19 @@ typedef struct {
  * once more, at the damping speed's Mach. */
 AERO_API aero_status aero_stability_analyze(const aero_stability_input *in,
                                             aero_stability_result *out, aero_diags *diags);
+
+/* The same with the margins' uncertainty over Barrowman's point and the
+ * envelope's (aero_uncertainty_linear or _bands on the same results, with
+ * aero_stability_recommend's margin as threshold; points as they gave
+ * them): the margin rules apply the thresholds to its lowest worst-case
+ * margin, or to its lowest nominal one with limits.nominal_margin
+ * (aero_uncertainty_verdict), and their findings name that point. NULL
+ * uncertainty: aero_stability_analyze. */
+AERO_API aero_status aero_stability_analyze_uncertain(const aero_stability_input *in,
+                                                      const struct aero_uncertainty_summary *u,
+                                                      const struct aero_unc_point *points,
+                                                      aero_stability_result *out,
+                                                      aero_diags *diags);
 
 /* ---- The formulas, exposed for the tests and other callers ------------ */
 

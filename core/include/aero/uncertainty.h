@@ -60,7 +60,7 @@ AERO_API const char *aero_unc_input_name(aero_unc_input i);
 
 /* The uncertainty at one point: Barrowman's (Mach 0) or the extended
  * method's at one Mach number. */
-typedef struct {
+typedef struct aero_unc_point {
     aero_method method;
     double mach;
     double cp;                    /* nominal, nose tip to CP */
@@ -85,7 +85,7 @@ typedef struct {
 } aero_unc_point;
 
 /* Over every point of both methods, as the verdict takes the lower. */
-typedef struct {
+typedef struct aero_uncertainty_summary {
     size_t n;
     bool has_margin;
     double cg;                    /* the aft-most CG position */
@@ -131,6 +131,14 @@ typedef struct {
 AERO_API aero_status aero_uncertainty_linear(const aero_uncertainty_input *in,
                                              aero_uncertainty_work *work, aero_unc_point *points,
                                              aero_uncertainty_summary *summary);
+
+/* The method bands, the CG's tolerance and the worst case alone, with no
+ * perturbed analysis (the cheap part of linear): every fin tolerance of
+ * the case must be 0 (AERO_E_ARG otherwise, as for linear's checks). Only
+ * the CG's sensitivity (exact) is given, so only its change. */
+AERO_API aero_status aero_uncertainty_bands(const aero_uncertainty_input *in,
+                                            aero_unc_point *points,
+                                            aero_uncertainty_summary *summary);
 
 /* Central differences over 1e-3 reference diameters: the CP is piecewise
  * smooth in the geometry (the tables interpolate linearly), so the

@@ -7,6 +7,7 @@
 
 #include "aero/constants.h"
 #include "aero/stability.h"
+#include "aero/uncertainty.h"
 #include "methods/stability_series.h"
 
 /* Mach numbers and speeds compare to this, so that a sweep point written
@@ -95,11 +96,12 @@ static void add_cg(aero_stability_result *r, aero_cg_kind kind, size_t index, do
     c->x = x;
 }
 
-static void recommendation(const aero_stability_input *in, const aero_flight *fl,
-                           aero_stability_result *r)
+aero_stab_recommendation aero_stability_recommend(const aero_prepared *p)
 {
-    const aero_stability_limits *l = &r->limits;
-    aero_stab_recommendation *rec = &r->rec;
+    const aero_stability_limits *l = &p->c.limits;
+    const aero_flight *fl = &p->c.flight;
+    aero_stab_recommendation out, *rec = &out;
+    memset(rec, 0, sizeof *rec);
     rec->stage = fl->stage == 2 ? 2 : 1;
     rec->applies[AERO_PROFILE_CALM] = true;   /* every flight is at least this */
     if (fl->has_profile && fl->profile >= 0 && fl->profile < AERO_PROFILE_COUNT)
@@ -116,22 +118,23 @@ static void recommendation(const aero_stability_input *in, const aero_flight *fl
      * more specific row. */
     rec->governing = AERO_PROFILE_CALM;
     rec->table = aero_suggested_margin(AERO_PROFILE_CALM, rec->stage);
-    for (int p = 1; p < AERO_PROFILE_COUNT; ++p) {
-        if (!rec->applies[p])
+    for (int k = 1; k < AERO_PROFILE_COUNT; ++k) {
+        if (!rec->applies[k])
             continue;
-        aero_margin_range m = aero_suggested_margin((aero_profile)p, rec->stage);
+        aero_margin_range m = aero_suggested_margin((aero_profile)k, rec->stage);
         if (m.lo >= rec->table.lo) {
-            rec->governing = (aero_profile)p;
+            rec->governing = (aero_profile)k;
             rec->table = m;
         }
     }
-    const aero_geometry *g = &in->prepared->geometry;
+    const aero_geometry *g = &p->geometry;
     rec->length_calibers = g->length / g->reference_diameter;
     rec->slender = rec->length_calibers > l->slender_calibers;
     rec->addition = rec->slender ? AERO_STAB_SLENDER_ADDITION : 0.0;
     rec->overridden = l->has_recommended_margin;
     rec->recommended = rec->overridden ? l->recommended_margin : rec->table.lo + rec->addition;
     rec->recommended_hi = rec->overridden ? l->recommended_margin : rec->table.hi + rec->addition;
+    return out;
 }
 
 static void gust(const aero_flight *fl, aero_stability_result *r)
@@ -301,8 +304,21 @@ static void fin_rules(const aero_stability_input *in, aero_stability_result *r, 
     push(r, diags, &f);
 }
 
-static void margin_rules(const aero_stability_input *in, aero_stability_result *r,
-                         aero_diags *diags)
+/* The margin the thresholds apply to: the uncertainty's, when given. */
+static void margin_used(const aero_uncertainty_summary *u, aero_stability_result *r)
+{
+    r->margin_used = r->min.calibers;
+    if (!u || !u->has_margin || !r->has_margin)
+        return;
+    const aero_stability_limits *l = &r->limits;
+    r->has_uncertainty = true;
+    aero_uncertainty_verdict(u, l->min_margin, r->rec.recommended, l->nominal_margin,
+                             &r->margin_used);
+    r->used_point = l->nominal_margin ? u->nominal_point : u->worst_point;
+}
+
+static void margin_rules(const aero_stability_input *in, const aero_unc_point *points,
+                         aero_stability_result *r, aero_diags *diags)
 {
     const aero_stability_limits *l = &r->limits;
     if (r->n_cg == 0) {
@@ -318,13 +334,13 @@ static void margin_rules(const aero_stability_input *in, aero_stability_result *
     }
     aero_code code = AERO_D_COUNT;
     aero_severity sev = AERO_ERROR;
-    double limit = 0.0;
-    if (r->min.calibers < 0.0) {
+    double limit = 0.0, m = r->margin_used;
+    if (m < 0.0) {
         code = AERO_D_MARGIN_NEGATIVE;
-    } else if (r->min.calibers < l->min_margin) {
+    } else if (m < l->min_margin) {
         code = AERO_D_MARGIN_BELOW_MINIMUM;
         limit = l->min_margin;
-    } else if (r->min.calibers < r->rec.recommended) {
+    } else if (m < r->rec.recommended) {
         code = AERO_D_MARGIN_BELOW_RECOMMENDED;
         sev = AERO_WARNING;
         limit = r->rec.recommended;
@@ -334,12 +350,19 @@ static void margin_rules(const aero_stability_input *in, aero_stability_result *
         if (code == AERO_D_MARGIN_BELOW_RECOMMENDED)
             f.source = "paper section 4, Ref. 5 table";
         about_cg(&f, r, r->min_cg);
-        f.value = r->min.calibers;
+        f.value = m;
         f.limit = limit;
         f.extra = r->min.percent_length;
         f.method = r->min_method;
-        f.has_mach = r->min_method == AERO_METHOD_EXTENDED;
         f.mach = r->min_mach;
+        if (r->has_uncertainty) {
+            const aero_geometry *g = &in->prepared->geometry;
+            const aero_unc_point *u = &points[r->used_point];
+            f.extra = 100.0 * m * g->reference_diameter / g->length;
+            f.method = u->method;
+            f.mach = u->mach;
+        }
+        f.has_mach = f.method == AERO_METHOD_EXTENDED;
         push(r, diags, &f);
     }
     /* Weathercocking: the launch margin (Barrowman's, the one the paper's
@@ -620,8 +643,17 @@ size_t aero_stability_cg_count(const aero_prepared *p)
 aero_status aero_stability_analyze(const aero_stability_input *in, aero_stability_result *out,
                                    aero_diags *diags)
 {
-    if (!in || !out || !in->prepared || !in->barrowman || !in->setup || (in->n_mach && !in->mach) ||
-        (in->n_alpha && !in->alpha) || !limits_ok(&in->prepared->c.limits) ||
+    return aero_stability_analyze_uncertain(in, NULL, NULL, out, diags);
+}
+
+aero_status aero_stability_analyze_uncertain(const aero_stability_input *in,
+                                             const aero_uncertainty_summary *u,
+                                             const aero_unc_point *points,
+                                             aero_stability_result *out, aero_diags *diags)
+{
+    if ((u && !points) || !in || !out || !in->prepared || !in->barrowman || !in->setup ||
+        (in->n_mach && !in->mach) || (in->n_alpha && !in->alpha) ||
+        !limits_ok(&in->prepared->c.limits) ||
         in->prepared->c.flight.n_cg_positions > AERO_MAX_CG_POSITIONS)
         return AERO_E_ARG;
     const aero_flight *fl = &in->prepared->c.flight;
@@ -644,7 +676,7 @@ aero_status aero_stability_analyze(const aero_stability_input *in, aero_stabilit
     for (size_t i = 0; i < fl->n_cg_positions; ++i)
         add_cg(out, AERO_CG_POSITION, i, fl->cg_positions[i]);
 
-    recommendation(in, fl, out);
+    out->rec = aero_stability_recommend(in->prepared);
     gust(fl, out);
     for (size_t i = 0; i < out->n_cg; ++i) {
         cg_margins(in, out, &out->cg[i]);
@@ -664,11 +696,12 @@ aero_status aero_stability_analyze(const aero_stability_input *in, aero_stabilit
         }
     }
     damping(in, fl, out);
+    margin_used(u, out);
 
     size_t first = diags ? diags->n : 0;
     out->verdict = AERO_VERDICT_PASS;
     fin_rules(in, out, diags);
-    margin_rules(in, out, diags);
+    margin_rules(in, points, out, diags);
     mach_rules(in, out, diags);
     angle_rules(in, out, diags);
     geometry_rules(in, out, diags);

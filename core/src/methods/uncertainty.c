@@ -386,6 +386,27 @@ aero_status aero_uncertainty_linear(const aero_uncertainty_input *in, aero_uncer
     return AERO_OK;
 }
 
+aero_status aero_uncertainty_bands(const aero_uncertainty_input *in, aero_unc_point *pts,
+                                   aero_uncertainty_summary *summary)
+{
+    if (!input_ok(in) || !pts || !summary)
+        return AERO_E_ARG;
+    const aero_prepared *p = in->prepared;
+    const aero_tolerances *t = &p->c.tolerances;
+    if (t->fin_position > 0.0 || t->fin_span > 0.0 || t->fin_thickness > 0.0)
+        return AERO_E_ARG;
+    double d = p->geometry.reference_diameter, cg;
+    bool has_cg = aft_cg(&p->c, &cg);
+    size_t n = n_points(in);
+    for (size_t k = 0; k < n; ++k) {
+        method_bands(in, k, &pts[k]);
+        pts[k].has_sensitivity[AERO_UNC_CG] = true;
+        combine(t, d, cg, has_cg, &pts[k]);
+    }
+    summarise(in, pts, n, cg, has_cg, summary);
+    return AERO_OK;
+}
+
 aero_verdict aero_uncertainty_verdict(const aero_uncertainty_summary *s, double min_margin,
                                       double recommended, bool nominal, double *margin_used)
 {

@@ -89,7 +89,108 @@ static aero_status run_lift(aerod_analysis *a)
     return st;
 }
 
-static int run_methods(aerod_run run, aerod_analysis *a, aerod_errors *errs)
+/* Mach numbers compare to the peak as the stability rules compare them. */
+#define ENVELOPE_EPS 1e-9
+
+/* The extended points of the envelope: the sweep itself, or a copy of the
+ * points up to the peak Mach. NULL with *n = 0 for none, or out of memory
+ * (a->envelope unset). */
+static const aero_extended_point *envelope(aerod_analysis *a, size_t *n)
+{
+    const aero_flight *fl = &a->p.c.flight;
+    size_t k = 0;
+    for (size_t i = 0; i < a->n_mach; ++i)
+        k += !fl->has_peak_mach || a->mach[i].mach <= fl->peak_mach + ENVELOPE_EPS;
+    *n = k;
+    if (k == a->n_mach || k == 0)
+        return k ? a->mach : NULL;
+    a->envelope = aerod_malloc(k * sizeof a->envelope[0]);
+    if (!a->envelope)
+        return NULL;
+    k = 0;
+    for (size_t i = 0; i < a->n_mach; ++i)
+        if (a->mach[i].mach <= fl->peak_mach + ENVELOPE_EPS)
+            a->envelope[k++] = a->mach[i];
+    return a->envelope;
+}
+
+static bool has_tolerance(const aero_tolerances *t)
+{
+    return t->cg > 0.0 || t->fin_position > 0.0 || t->fin_span > 0.0 || t->fin_thickness > 0.0;
+}
+
+/* The tolerances whose perturbed vehicles break a rule or lose their CP. */
+static int unpropagated(aerod_errors *errs)
+{
+    aerod_errors_add(errs, "invalid_vehicle", "tolerance_not_propagated", "/vehicle/tolerances",
+                     "%s", AEROD_MSG_TOLERANCE_NOT_PROPAGATED);
+    return 400;
+}
+
+/* The perturbed analyses, in heap room (about 33 kB: not on a worker's
+ * stack). A case whose perturbation breaks a rule keeps the bands alone,
+ * unless a fin tolerance needed it. */
+static int run_sensitivities(aerod_analysis *a, const aero_uncertainty_input *in,
+                             aerod_errors *errs)
+{
+    aero_uncertainty_work *work = aerod_malloc(sizeof *work);
+    if (!work)
+        return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
+    aero_uncertainty_summary s;
+    aero_status st = aero_uncertainty_linear(in, work, a->unc, &s);
+    aerod_free(work);
+    const aero_tolerances *t = &a->p.c.tolerances;
+    bool fins = t->fin_position > 0.0 || t->fin_span > 0.0 || t->fin_thickness > 0.0;
+    if (st == AERO_OK) {
+        a->unc_summary = s;
+        a->has_sensitivities = true;
+        return 0;
+    }
+    if (st != AERO_E_INVALID && st != AERO_E_DEGENERATE)
+        return internal_error(errs, AEROD_MSG_THE_UNCERTAINTY_FAILED);
+    if (fins)
+        return unpropagated(errs);
+    /* the bands again: linear wrote over the points */
+    return aero_uncertainty_bands(in, a->unc, &a->unc_summary) == AERO_OK
+               ? 0
+               : internal_error(errs, AEROD_MSG_THE_UNCERTAINTY_FAILED);
+}
+
+/* The margins' bands and worst case over Barrowman's point and the
+ * envelope's (docs/uncertainty.md, "when it runs"), with a CG. */
+static int run_uncertainty(aerod_run run, bool sensitivities, aerod_analysis *a, aerod_errors *errs)
+{
+    if (aero_stability_cg_count(&a->p) == 0)
+        return 0;
+    size_t n_env;
+    const aero_extended_point *env = envelope(a, &n_env);
+    if (n_env && !env)
+        return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
+    a->unc = aerod_calloc(n_env + 1, sizeof a->unc[0]);
+    if (!a->unc)
+        return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
+    a->n_unc = n_env + 1;
+    const aero_stability_limits *l = &a->p.c.limits;
+    aero_uncertainty_input in = {.prepared = &a->p,
+                                 .barrowman = &a->barrowman,
+                                 .mach = env,
+                                 .n_mach = n_env,
+                                 .threshold = aero_stability_recommend(&a->p).recommended};
+    const aero_tolerances *t = &a->p.c.tolerances;
+    if (!has_tolerance(t)) {
+        if (aero_uncertainty_bands(&in, a->unc, &a->unc_summary) != AERO_OK)
+            return internal_error(errs, AEROD_MSG_THE_UNCERTAINTY_FAILED);
+        a->has_unc = true;
+        aero_verdict v = aero_uncertainty_verdict(&a->unc_summary, l->min_margin, in.threshold,
+                                                  l->nominal_margin, NULL);
+        if (!sensitivities && run != AEROD_RUN_CHECK && v == AERO_VERDICT_PASS)
+            return 0;
+    }
+    a->has_unc = true;
+    return run_sensitivities(a, &in, errs);
+}
+
+static int run_methods(aerod_run run, bool sensitivities, aerod_analysis *a, aerod_errors *errs)
 {
     if (aero_extended_prepare(&a->p, &a->setup, &a->diags) != AERO_OK)
         return internal_error(errs, AEROD_MSG_THE_EXTENDED_METHOD_COULD_NOT);
@@ -103,11 +204,14 @@ static int run_methods(aerod_run run, aerod_analysis *a, aerod_errors *errs)
     /* Drag before stability, so the stream holds the methods' notes first,
      * then the verdict's findings. */
     int status = run == AEROD_RUN_ANALYZE ? run_drag(a, errs) : 0;
+    if (status == 0)
+        status = run_uncertainty(run, sensitivities, a, errs);
     if (status)
         return status;
     aero_stability_input si = {&a->p,    &a->barrowman, &a->setup,       a->mach,         a->n_mach,
                                a->alpha, a->n_alpha,    a->mach_margins, a->alpha_margins};
-    if (aero_stability_analyze(&si, &a->stab, &a->diags) != AERO_OK)
+    if (aero_stability_analyze_uncertain(&si, a->has_unc ? &a->unc_summary : NULL, a->unc, &a->stab,
+                                         &a->diags) != AERO_OK)
         return internal_error(errs, AEROD_MSG_THE_STABILITY_ANALYSIS_FAILED_ON);
     return 0;
 }
@@ -129,8 +233,8 @@ static void check_units(aerod_analysis *a)
     aero_diag_add(&a->diags, &d);
 }
 
-int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis **out,
-                       aerod_errors *errs)
+int aerod_analysis_run(aerod_run run, const aerod_request *req, bool sensitivities,
+                       aerod_analysis **out, aerod_errors *errs)
 {
     aerod_analysis *a = aerod_calloc(1, sizeof *a);
     *out = a;
@@ -149,7 +253,7 @@ int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis *
     a->n_alpha = a->p.c.conditions.n_alpha;
     if (!allocate(a))
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
-    return run_methods(run, a, errs);
+    return run_methods(run, sensitivities, a, errs);
 }
 
 void aerod_analysis_free(aerod_analysis *a)
@@ -163,6 +267,8 @@ void aerod_analysis_free(aerod_analysis *a)
     aerod_free(a->alpha_margins);
     aerod_free(a->mach_values);
     aerod_free(a->alpha_values);
+    aerod_free(a->unc);
+    aerod_free(a->envelope);
     aerod_free(a);
 }
 

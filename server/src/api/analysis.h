@@ -37,14 +37,18 @@ struct aerod_analysis {
     aero_drag_point *drag;         /* aligned with the Mach sweep */
     double drag_factor;            /* the calibration, 1 without one */
     aero_stability_result stab;
+    /* The margins' uncertainty (aero/uncertainty.h), with a CG: Barrowman's
+     * point, then the envelope's Mach points; the sensitivities and changes
+     * only when the perturbed analyses ran (has_sensitivities). */
+    bool has_unc, has_sensitivities;
+    size_t n_unc;
+    aero_unc_point *unc;
+    aero_extended_point *envelope;   /* the envelope's points when the peak Mach cuts the sweep */
+    aero_uncertainty_summary unc_summary;
     aero_diag diag_store[AEROD_MAX_DIAGS];
     aero_diags diags;
 };
 
-/* Runs the core on a request. Returns 0 with *out filled, 400 with errs
- * (the case broke a limit or rule, or the vehicle has no CP), or 500 with
- * errs (out of memory, or a method failed on a valid case). *out is
- * heap-allocated and owned by the caller either way: aerod_analysis_free. */
 /* A length of the analysis as its client reads it (the request's unit). */
 static inline double aerod_len(const aerod_analysis *a, double metres)
 {
@@ -55,8 +59,15 @@ static inline double aerod_len(const aerod_analysis *a, double metres)
  * summary and the side view. */
 size_t aerod_lowest_mach(const aerod_analysis *a);
 
-int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis **out,
-                       aerod_errors *errs);
+/* Runs the core on a request. Returns 0 with *out filled, 400 with errs
+ * (the case broke a limit or rule, the vehicle has no CP, or its tolerances
+ * cannot be propagated), or 500 with errs (out of memory, or a method
+ * failed on a valid case). *out is heap-allocated and owned by the caller
+ * either way: aerod_analysis_free. The margins' sensitivities run when
+ * asked (sensitivities), for a check, with any tolerance, or when the
+ * margin rule does not pass (its finding names the change). */
+int aerod_analysis_run(aerod_run run, const aerod_request *req, bool sensitivities,
+                       aerod_analysis **out, aerod_errors *errs);
 void aerod_analysis_free(aerod_analysis *a);
 
 #endif

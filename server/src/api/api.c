@@ -78,7 +78,7 @@ static void write_analyze(jw *w, const aerod_analysis *a, unsigned blocks, aero_
         aerod_write_drag(w, a);
     /* Like the margins, the block needs a CG; without one the NO_CG
      * finding is among the warnings. */
-    if ((blocks & AEROD_BLOCK_STABILITY) && a->stab.has_margin)
+    if ((blocks & (AEROD_BLOCK_STABILITY | AEROD_BLOCK_UNCERTAINTY)) && a->stab.has_margin)
         aerod_write_stability(w, a);
     if (blocks & AEROD_BLOCK_WARNINGS)
         aerod_write_warnings(w, a, min);
@@ -115,7 +115,9 @@ static int analyze(aerod_route route, const aerod_request *req, const aerod_csv_
                    aerod_analysis **keep)
 {
     aerod_analysis *a = NULL;
-    int status = aerod_analysis_run(run_of(route), req, &a, errs);
+    bool sensitivities = route == AEROD_ROUTE_ANALYZE && !csv &&
+                         (aerod_view_blocks(&req->view, view) & AEROD_BLOCK_UNCERTAINTY);
+    int status = aerod_analysis_run(run_of(route), req, sensitivities, &a, errs);
     if (status == 0) {
         /* The reply's size, about (a few kB of vehicle and warnings, some
          * hundred bytes a Mach number and an angle): one allocation. */
@@ -280,7 +282,7 @@ int aerod_api_analysis(const aerod_api_limits *limits, const char *body, size_t 
         text[len] = '\0';
         if (!aerod_parse_request(text, len, limits, req, errs))
             status = reply_errors(out, errs, 400);
-        else if ((status = aerod_analysis_run(AEROD_RUN_ANALYZE, req, analysis, errs)) != 0)
+        else if ((status = aerod_analysis_run(AEROD_RUN_ANALYZE, req, false, analysis, errs)) != 0)
             status = reply_errors(out, errs, status);
         else
             status = 200;

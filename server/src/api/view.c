@@ -2,8 +2,9 @@
 
 #include <string.h>
 
-static const char *const BLOCKS[AEROD_BLOCK_COUNT] = {
-    "summary", "vehicle", "barrowman", "extended", "drag", "stability", "warnings", "at_mach"};
+static const char *const BLOCKS[AEROD_BLOCK_COUNT] = {"summary",  "vehicle", "barrowman",
+                                                      "extended", "drag",    "stability",
+                                                      "warnings", "at_mach", "uncertainty"};
 
 unsigned aerod_block_find(const char *name, size_t len)
 {

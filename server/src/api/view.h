@@ -15,11 +15,14 @@ typedef enum {
     AEROD_BLOCK_DRAG = 1u << 4,
     AEROD_BLOCK_STABILITY = 1u << 5,
     AEROD_BLOCK_WARNINGS = 1u << 6,
-    AEROD_BLOCK_AT_MACH = 1u << 7 /* rows keyed by Mach: asked for, never a default */
+    AEROD_BLOCK_AT_MACH = 1u << 7, /* rows keyed by Mach: asked for, never a default */
+    /* the stability block with its margins' sensitivities and changes (the
+     * perturbed analyses): asked for, never a default */
+    AEROD_BLOCK_UNCERTAINTY = 1u << 8
 } aerod_block;
 
-#define AEROD_BLOCKS_DEFAULT 0x7fu   /* every block but at_mach */
-#define AEROD_BLOCK_COUNT 8
+#define AEROD_BLOCKS_DEFAULT 0x7fu   /* every block but at_mach and uncertainty */
+#define AEROD_BLOCK_COUNT 9
 
 /* The choice; has_* false: the default (or the request's, for an override). */
 typedef struct {
@@ -37,7 +40,8 @@ aero_severity aerod_view_min_severity(const aerod_view *req, const aerod_view *o
 /* The bit of a block's name ("summary", "at_mach", ...), or 0. */
 unsigned aerod_block_find(const char *name, size_t len);
 /* The block names, comma-separated, for messages. */
-#define AEROD_BLOCK_NAMES "summary, vehicle, barrowman, extended, drag, stability, warnings, at_mach"
+#define AEROD_BLOCK_NAMES                                                                       \
+    "summary, vehicle, barrowman, extended, drag, stability, warnings, at_mach, uncertainty"
 
 /* "a,b,c" (the query string's or the command line's form) into *blocks;
  * false for an unknown or empty name. */

@@ -60,6 +60,10 @@
 #define AEROD_MSG_INCLUDE_QUERY "include must be a comma-separated list of: %s"
 #define AEROD_MSG_MIN_SEVERITY_QUERY "min_severity must be info, warning or error"
 #define AEROD_MSG_THE_STABILITY_ANALYSIS_FAILED_ON "the stability analysis failed on a validated vehicle"
+#define AEROD_MSG_THE_UNCERTAINTY_FAILED "the margins' uncertainty failed on a validated vehicle"
+#define AEROD_MSG_TOLERANCE_NOT_PROPAGATED                                                       \
+    "cannot be propagated: the vehicle with a fin tolerance applied on both sides breaks a rule "  \
+    "or has no centre of pressure"
 #define AEROD_MSG_FRAMING_FIELD_NAME \
     "a header field name is not a token (a space before its colon, or a folded line)"
 #define AEROD_MSG_FRAMING_CONTENT_LENGTH_TWICE "Content-Length appears more than once"
