@@ -176,11 +176,12 @@ paths:
         in: query
         required: false
         description: 'The blocks of the JSON reply, comma-separated, over the request''s `include`: summary,
-          vehicle, barrowman, extended, at_mach, drag, stability, warnings (default every block but at_mach).
-          `include=summary` is the short reply. An unknown name gets 400 `out_of_range`.'
+          vehicle, barrowman, extended, at_mach, drag, stability, warnings, uncertainty (default every
+          block but at_mach and uncertainty; uncertainty is the stability block with the margins'' sensitivities
+          and changes). `include=summary` is the short reply. An unknown name gets 400 `out_of_range`.'
         schema:
           type: string
-          pattern: ^(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings)(,(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings))*$
+          pattern: ^(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings|uncertainty)(,(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings|uncertainty))*$
         example: summary,at_mach
       - name: min_severity
         in: query
@@ -3355,6 +3356,9 @@ components:
           - method
           - cg
           - cg_position
+          - worst_case_calibers
+          - band_calibers
+          - verdict_margin
           properties:
             calibers:
               description: The static margin to quote, in calibres.
@@ -3380,6 +3384,22 @@ components:
             cg_position:
               description: That CG's distance from the nose tip (request's unit).
               type: number
+            worst_case_calibers:
+              description: 'The worst-case margin (stability.worst_case_margin_calibers): the lowest over
+                the points of the nominal margin less its combined band.'
+              type: number
+            band_calibers:
+              description: The combined band at the worst-case point (stability.band_calibers).
+              type: number
+              minimum: 0
+            verdict_margin:
+              description: 'The margin the verdict''s margin thresholds applied to: `worst_case` (the
+                default: the nominal margin less its combined band) or `nominal` (flight.verdict_margin,
+                `aerod check --nominal`).'
+              type: string
+              enum:
+              - worst_case
+              - nominal
         launch:
           description: The extended method at the sweep's lowest Mach (the launch condition).
           type: object
@@ -4226,13 +4246,15 @@ components:
         include:
           description: 'The blocks of the analyze reply (POST /v1/analyze, `aerod analyze`), in the reply''s
             order whatever the order here: summary, vehicle, barrowman, extended, at_mach (each Mach''s
-            values under its own key; never a default), drag, stability, warnings. Default: every block
-            but at_mach. The query parameter `include=a,b` (and `aerod analyze --include a,b`) overrides
-            it; `include=summary` is the short reply for curl. `units` is always there. Other routes ignore
-            it.'
+            values under its own key; never a default), drag, stability, warnings; `uncertainty` (never
+            a default) is the stability block with the margins'' sensitivities and changes (`stability.uncertainty`:
+            the perturbed analyses, which otherwise run only with a tolerance or when the margin rule
+            does not pass). Default: every block but at_mach and uncertainty. The query parameter `include=a,b`
+            (and `aerod analyze --include a,b`) overrides it; `include=summary` is the short reply for
+            curl. `units` is always there. Other routes ignore it.'
           type: array
           minItems: 1
-          maxItems: 8
+          maxItems: 9
           uniqueItems: true
           items:
             type: string
@@ -4245,6 +4267,7 @@ components:
             - drag
             - stability
             - warnings
+            - uncertainty
         min_severity:
           description: 'The least severity of the analyze reply''s warnings: info (every note), warning
             (the default: warnings and errors; summary.warnings counts the infos withheld) or error. The
@@ -4537,6 +4560,33 @@ components:
           pattern: ^(cg|cg_burnout|cg_positions\[[0-9]+\])$
         cg:
           type: number
+        worst_case_margin_calibers:
+          description: 'The lowest worst-case margin over both methods'' points (Barrowman''s and each
+            Mach of the envelope): the nominal margin at the aft-most CG less the combined band at that
+            point (docs/uncertainty.md).'
+          type: number
+        worst_case_at_mach:
+          description: The Mach of that point (0 for Barrowman).
+          type: number
+          minimum: 0
+        worst_case_method:
+          type: string
+          enum:
+          - barrowman
+          - extended
+        band_calibers:
+          description: The combined band (half-width, root-sum-square of the method's band and the design's
+            tolerances) at the worst-case point, calibres.
+          type: number
+          minimum: 0
+        verdict_margin:
+          description: 'The margin the verdict''s margin thresholds applied to: `worst_case` (the default:
+            the nominal margin less its combined band) or `nominal` (flight.verdict_margin, `aerod check
+            --nominal`).'
+          type: string
+          enum:
+          - worst_case
+          - nominal
         reasons:
           type: array
           items:
@@ -4821,6 +4871,180 @@ components:
               gust_margin_calibers:
                 type: number
                 description: The margin at the gust angle, interpolated in the angle sweep.
+        uncertainty:
+          title: Uncertainty of the margin
+          description: 'The margins'' error bars (docs/uncertainty.md): the method''s band and the design''s
+            tolerances, combined by root-sum-square, at every point the verdict reads. `sensitivities`
+            and `changes` are there when the perturbed analyses ran: with a tolerance, when the margin
+            rule does not pass, with `include` naming `uncertainty`, and always for POST /v1/check and
+            `aerod check`.'
+          type: object
+          additionalProperties: false
+          required:
+          - propagation
+          - step_calibers
+          - combination
+          - points
+          properties:
+            propagation:
+              description: Central differences of the analysis (one-sided where the other side breaks
+                a rule); the CG's sensitivity is exact, -1/d.
+              type: string
+              enum:
+              - linear
+            step_calibers:
+              description: 'The differences'' step, in reference diameters (a fin thickness: that fraction
+                of the thinnest fin).'
+              type: number
+            combination:
+              type: string
+              enum:
+              - root_sum_square
+            tolerances:
+              description: vehicle.tolerances as given (request's unit); absent when none is.
+              type: object
+              additionalProperties: false
+              properties:
+                cg:
+                  type: number
+                  minimum: 0
+                fin_position:
+                  type: number
+                  minimum: 0
+                fin_span:
+                  type: number
+                  minimum: 0
+                fin_thickness:
+                  type: number
+                  minimum: 0
+            points:
+              description: 'Columnar arrays, aligned index by index: Barrowman''s point first (Mach 0),
+                then each Mach of the envelope in the sweep''s order.'
+              type: object
+              additionalProperties: false
+              required:
+              - method
+              - mach
+              - cp
+              - margin_calibers
+              - worst_case_calibers
+              - band_calibers
+              - method_band_calibers
+              - method_band_source
+              - input_band_calibers
+              properties:
+                method:
+                  description: The method of each point.
+                  type: array
+                  items:
+                    type: string
+                    enum:
+                    - barrowman
+                    - extended
+                mach:
+                  description: Mach (0 for Barrowman).
+                  type: array
+                  items:
+                    type: number
+                cp:
+                  description: Nominal CP from the nose tip, request's unit.
+                  type: array
+                  items:
+                    type: number
+                margin_calibers:
+                  description: Nominal static margin at the aft-most CG.
+                  type: array
+                  items:
+                    type: number
+                worst_case_calibers:
+                  description: margin_calibers - band_calibers.
+                  type: array
+                  items:
+                    type: number
+                band_calibers:
+                  description: 'Combined band: sqrt(method_band^2 + input_band^2).'
+                  type: array
+                  items:
+                    type: number
+                method_band_calibers:
+                  description: 'The method''s band: the larger of the paper''s section 8 tolerances and
+                    the method''s mean error against measurements in that speed regime (validation/).'
+                  type: array
+                  items:
+                    type: number
+                method_band_source:
+                  description: Which gave the method band.
+                  type: array
+                  items:
+                    type: string
+                    enum:
+                    - paper_section_8
+                    - validation
+                    - none
+                input_band_calibers:
+                  description: 'The design''s tolerances propagated: root-sum-square of dCP/dx_i tol_i
+                    over the fin tolerances and the CG tolerance, calibres.'
+                  type: array
+                  items:
+                    type: number
+            sensitivities:
+              description: 'd(margin)/d(input) at each point, calibres per request length unit, keyed
+                by input: cg, fin_span, root_chord, fin_position, nose_length (everything aft of the nose
+                moves with it, the CG included), fin_thickness (only when its tolerance is given). The
+                fin inputs change every fin set together and hold the CG.'
+              type: object
+              additionalProperties: false
+              properties:
+                cg:
+                  type: array
+                  items:
+                    type: number
+                fin_span:
+                  type: array
+                  items:
+                    type: number
+                root_chord:
+                  type: array
+                  items:
+                    type: number
+                fin_position:
+                  type: array
+                  items:
+                    type: number
+                nose_length:
+                  type: array
+                  items:
+                    type: number
+                fin_thickness:
+                  type: array
+                  items:
+                    type: number
+            changes:
+              description: 'For each input that can: the change of it alone (request''s unit; negative
+                = forward or smaller) that brings the worst case at every point to the threshold (the
+                recommended margin), linearly with the band held; 0 when it is already there.'
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required:
+                - input
+                - change
+                - threshold_calibers
+                properties:
+                  input:
+                    type: string
+                    enum:
+                    - cg
+                    - fin_span
+                    - root_chord
+                    - fin_position
+                    - nose_length
+                    - fin_thickness
+                  change:
+                    type: number
+                  threshold_calibers:
+                    type: number
         gust:
           type: object
           additionalProperties: false
@@ -4958,6 +5182,12 @@ components:
         - method
         - at_cg
         - cg
+        - worst_case_margin_calibers
+        - worst_case_at_mach
+        - worst_case_method
+        - band_calibers
+        - verdict_margin
+        - uncertainty
     validate-response:
       title: Validation reply
       description: 'The 200 reply of POST /v1/validate and the output of `aerod validate FILE`: the request

@@ -111,12 +111,14 @@ paths:
           description: >-
             The blocks of the JSON reply, comma-separated, over the request's
             `include`: summary, vehicle, barrowman, extended, at_mach, drag,
-            stability, warnings (default every block but at_mach).
+            stability, warnings, uncertainty (default every block but at_mach
+            and uncertainty; uncertainty is the stability block with the
+            margins' sensitivities and changes).
             `include=summary` is the short reply. An unknown name gets 400
             `out_of_range`.
           schema:
             type: string
-            pattern: '^(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings)(,(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings))*$'
+            pattern: '^(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings|uncertainty)(,(summary|vehicle|barrowman|extended|at_mach|drag|stability|warnings|uncertainty))*$'
           example: summary,at_mach
         - name: min_severity
           in: query

@@ -8,6 +8,7 @@
 #include "json/outbuf.h"
 #include "text/diag_text.h"
 #include "json/json_diag.h"
+#include "json/json_uncertainty.h"
 
 /* Lengths in the request's unit. */
 
@@ -286,6 +287,8 @@ void aerod_write_stability(jw *w, const aerod_analysis *v)
         jw_kstring(w, "method", aerod_method_name(s->min_method));
         jw_kstring(w, "at_cg", src);
         jw_knumber(w, "cg", aerod_len(r, c->x));
+        if (v->has_unc)
+            aerod_write_worst_case(w, v);
     }
     write_reasons(w, v);
     write_thresholds(w, s);
@@ -302,6 +305,8 @@ void aerod_write_stability(jw *w, const aerod_analysis *v)
     for (size_t i = 0; i < s->n_cg; ++i)
         write_cg(w, v, &s->cg[i]);
     jw_array_end(w);
+    if (v->has_unc)
+        aerod_write_uncertainty(w, v);
     write_gust(w, v);
     write_damping(w, v);
     jw_object_end(w);

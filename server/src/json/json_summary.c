@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "json/json_stability.h"
+#include "json/json_uncertainty.h"
 #include "text/diag_text.h"
 
 static size_t nearest_mach(const aerod_analysis *a, double mach)
@@ -33,6 +34,11 @@ static void write_margin(jw *w, const aerod_analysis *a)
         jw_knumber(w, "at_mach", s->min_mach);
     jw_kstring(w, "cg", src);
     jw_knumber(w, "cg_position", aerod_len(a, c->x));
+    if (a->has_unc) {
+        jw_knumber(w, "worst_case_calibers", a->unc_summary.worst_min);
+        jw_knumber(w, "band_calibers", a->unc_summary.band_at_worst);
+        jw_kstring(w, "verdict_margin", aerod_verdict_margin_name(a));
+    }
     jw_object_end(w);
 }
 
