@@ -25,7 +25,7 @@ static bool shown(const aero_diag *d, const check_options *o)
 static void words(const check_item *it, const aero_diag *d, char *msg, size_t msg_cap, char *ptr,
                   size_t ptr_cap)
 {
-    aerod_text_ctx ctx = {it->a->unit, &it->a->stab};
+    aerod_text_ctx ctx = aerod_text_ctx_of(it->a);
     aerod_diag_message(d, &ctx, msg, msg_cap);
     aerod_diag_pointer(d, ptr, ptr_cap);
 }

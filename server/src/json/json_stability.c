@@ -29,14 +29,14 @@ static void cg_pointer(const aero_cg_stability *c, char *buf, size_t cap)
 /* The "warnings" array: the diagnostics of the stream of severity min and above. */
 void aerod_write_warnings(jw *w, const aerod_analysis *v, aero_severity min)
 {
-    aerod_text_ctx ctx = {v->unit, &v->stab};
+    aerod_text_ctx ctx = aerod_text_ctx_of(v);
     aerod_write_diags(w, &v->diags, &ctx, min);
 }
 
 /* The verdict's reasons: its findings other than info. */
 static void write_reasons(jw *w, const aerod_analysis *v)
 {
-    aerod_text_ctx ctx = {v->unit, &v->stab};
+    aerod_text_ctx ctx = aerod_text_ctx_of(v);
     jw_key(w, "reasons");
     jw_array(w);
     for (size_t i = 0; i < v->diags.n; ++i) {

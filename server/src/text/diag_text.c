@@ -4,6 +4,7 @@
  * are worded. */
 #include "text/diag_text.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -528,8 +529,155 @@ static void where_words(const aero_diag *f, char *buf, size_t cap)
         snprintf(buf, cap, "by the Barrowman method");
 }
 
+aerod_text_ctx aerod_text_ctx_of(const aerod_analysis *a)
+{
+    return (aerod_text_ctx){.unit = a->unit,
+                            .stab = &a->stab,
+                            .unc = a->has_unc ? &a->unc_summary : NULL,
+                            .unc_points = a->has_unc ? a->unc : NULL};
+}
+
+/* Where a method band comes from: "the transonic validation error". The
+ * regimes are the validation suite's (aeroi_regime_of, method_error.c). */
+static void band_source_words(const aero_unc_point *u, char *buf, size_t cap)
+{
+    const char *regime = u->mach <= 0.8 ? "subsonic" : u->mach < 1.2 ? "transonic" : "supersonic";
+    const char *tol = u->input_band > 0.0 ? " and the design's tolerances" : "";
+    switch (u->method_source) {
+    case AERO_UNC_SOURCE_VALIDATION:
+        snprintf(buf, cap, "the %s validation error%s", regime, tol);
+        break;
+    case AERO_UNC_SOURCE_PAPER:
+        snprintf(buf, cap, "the paper's section 8 tolerances%s", tol);
+        break;
+    case AERO_UNC_SOURCE_NONE: snprintf(buf, cap, "%s", *tol ? tol + 5 : "no source"); break;
+    }
+}
+
+/* One change that brings the worst case to the threshold, in words. */
+static int change_words(const aerod_text_ctx *r, aero_unc_input i, double x, char *b, size_t cap)
+{
+    double v = fabs(L1(r, x));
+    const char *u = r->unit->name;
+    switch (i) {
+    case AERO_UNC_CG:
+        return snprintf(b, cap, "move the CG %.3g %s %s", v, u, x < 0.0 ? "forward" : "aft");
+    case AERO_UNC_FIN_SPAN:
+        return snprintf(b, cap, x < 0.0 ? "cut %.3g %s of fin span" : "add %.3g %s of fin span", v,
+                        u);
+    case AERO_UNC_FIN_POSITION:
+        return snprintf(b, cap, "move the fins %.3g %s %s", v, u, x < 0.0 ? "forward" : "aft");
+    case AERO_UNC_ROOT_CHORD:
+        return snprintf(b, cap, "%s the root chord by %.3g %s", x < 0.0 ? "shorten" : "lengthen", v,
+                        u);
+    case AERO_UNC_NOSE_LENGTH:
+        return snprintf(b, cap, "%s the nose by %.3g %s", x < 0.0 ? "shorten" : "lengthen", v, u);
+    default: return snprintf(b, cap, "%s", "");
+    }
+}
+
+/* "; for a worst case of 1 calibres, move the CG 28 mm forward, or add 11
+ * mm of fin span, or ...": the
+ * first three changes the analysis found, in the order a builder reaches
+ * for them; the reply's stability.uncertainty.changes holds every one. */
+static void changes_words(const aerod_text_ctx *r, char *b, size_t cap)
+{
+    static const aero_unc_input ORDER[] = {AERO_UNC_CG, AERO_UNC_FIN_SPAN, AERO_UNC_FIN_POSITION,
+                                           AERO_UNC_ROOT_CHORD, AERO_UNC_NOSE_LENGTH};
+    const aero_uncertainty_summary *s = r->unc;
+    size_t n = 0, len = 0;
+    b[0] = '\0';
+    for (size_t j = 0; j < sizeof ORDER / sizeof ORDER[0] && n < 3; ++j) {
+        aero_unc_input i = ORDER[j];
+        if (!s->has_change[i] || !(s->change[i] != 0.0) || len >= cap)
+            continue;
+        if (n)
+            len += (size_t)snprintf(b + len, cap - len, ", or ");
+        else
+            len += (size_t)snprintf(b + len, cap - len, "; for a worst case of %g calibres, ",
+                                    s->threshold);
+        if (len < cap)
+            len += (size_t)change_words(r, i, s->change[i], b + len, cap - len);
+        ++n;
+    }
+}
+
+/* The margin the thresholds used with its nominal value, band and its
+ * source, and the changes that reach the threshold: "worst-case static
+ * margin 0.72 calibres (5.1 % of the length) at Mach 0.9 (extended method)
+ * with the CG at ... (nominal 1.4 there less a band of 0.68 calibres from
+ * the transonic validation error; the lowest nominal 1.35)". */
+static void uncertain_margin_words(const aerod_text_ctx *r, const aero_stability_result *s,
+                                   const aero_diag *f, const char *where, const char *cgw, char *b,
+                                   size_t cap)
+{
+    const aero_unc_point *u = &r->unc_points[s->used_point];
+    const aero_unc_point *w = &r->unc_points[r->unc->worst_point];
+    char src[96];
+    band_source_words(u, src, sizeof src);
+    char lowest[96] = "";
+    if (s->used_point != r->unc->nominal_point)
+        snprintf(lowest, sizeof lowest, "; the nominal margin is lowest, %.3g calibres, %s",
+                 r->unc->nominal_min, r->unc->nominal_point == 0 ? "by Barrowman" : "elsewhere");
+    if (s->limits.nominal_margin)
+        snprintf(b, cap,
+                 "the nominal static margin is %.3g calibres (%.3g %% of the length) %s with %s "
+                 "(worst case %.3g calibres, less a band of %.3g from %s, at Mach %g)",
+                 f->value, f->extra, where, cgw, w->worst, w->band, src, w->mach);
+    else
+        snprintf(b, cap,
+                 "the worst-case static margin is %.3g calibres (%.3g %% of the length) %s with "
+                 "%s (nominal %.3g less a band of %.3g calibres from %s%s)",
+                 f->value, f->extra, where, cgw, u->margin, u->band, src, lowest);
+}
+
 static const char *const TABLE_ROWS[AERO_PROFILE_COUNT] = {"dead calm", "windy", "jetstream",
                                                            "transonic"};
+
+/* The margin findings: the margin the thresholds used (with an
+ * uncertainty, worst case or nominal, its band and source), the threshold
+ * broken, and the changes that bring the worst case to the recommended
+ * margin. */
+static void margin_sentence(const aerod_text_ctx *r, const aero_stability_result *s,
+                            const aero_diag *f, const char *where, const char *cgw, char *b,
+                            size_t cap)
+{
+    const aero_stab_recommendation *rec = &s->rec;
+    char head[384], changes[256] = "";
+    if (s->has_uncertainty && r->unc && r->unc_points) {
+        uncertain_margin_words(r, s, f, where, cgw, head, sizeof head);
+        changes_words(r, changes, sizeof changes);
+    } else {
+        snprintf(head, sizeof head,
+                 "the static margin %s %.3g calibres (%.3g %% of the length) %s with %s",
+                 f->code == AERO_D_MARGIN_NEGATIVE ? "is" : "falls to", f->value, f->extra, where,
+                 cgw);
+    }
+    switch (f->code) {
+    case AERO_D_MARGIN_NEGATIVE:
+        snprintf(b, cap, "%s: the CP lies ahead of the CG and the vehicle is unstable%s", head,
+                 changes);
+        break;
+    case AERO_D_MARGIN_BELOW_MINIMUM:
+        snprintf(b, cap, "%s, under the minimum of %g calibres%s%s", head, f->limit,
+                 f->limit == AERO_STAB_MIN_MARGIN ? " (the paper's one calibre, section 4)"
+                                                  : " in force",
+                 changes);
+        break;
+    default:
+        if (rec->overridden)
+            snprintf(b, cap, "%s, under the recommended margin of %g calibres in force%s", head,
+                     f->limit, changes);
+        else
+            snprintf(b, cap,
+                     "%s, under the %g calibres the paper's table (its Ref. 5) suggests for a %s "
+                     "flight, stage %d%s%s",
+                     head, f->limit, TABLE_ROWS[rec->governing], rec->stage,
+                     rec->slender ? ", with 1.0 added for a very long, slender vehicle" : "",
+                     changes);
+        break;
+    }
+}
 
 static void stability_sentence(const aerod_text_ctx *r, const aero_stability_result *s,
                                const aero_diag *f, char *b, size_t cap)
@@ -557,34 +705,8 @@ static void stability_sentence(const aerod_text_ctx *r, const aero_stability_res
                  L1(r, f->value), u);
         break;
     case AERO_D_MARGIN_NEGATIVE:
-        snprintf(b, cap,
-                 "the static margin is %.3g calibres (%.3g %% of the length) %s with %s: "
-                 "the CP lies ahead of the CG and the vehicle is unstable",
-                 f->value, f->extra, where, cgw);
-        break;
     case AERO_D_MARGIN_BELOW_MINIMUM:
-        snprintf(b, cap,
-                 "the static margin falls to %.3g calibres (%.3g %% of the length) %s with "
-                 "%s, under the minimum of %g calibres%s",
-                 f->value, f->extra, where, cgw, f->limit,
-                 f->limit == AERO_STAB_MIN_MARGIN ? " (the paper's one calibre, section 4)"
-                                                  : " in force");
-        break;
-    case AERO_D_MARGIN_BELOW_RECOMMENDED:
-        if (rec->overridden)
-            snprintf(b, cap,
-                     "the static margin falls to %.3g calibres (%.3g %% of the length) %s "
-                     "with %s, under the recommended margin of %g calibres in force",
-                     f->value, f->extra, where, cgw, f->limit);
-        else
-            snprintf(b, cap,
-                     "the static margin falls to %.3g calibres (%.3g %% of the length) %s "
-                     "with %s, under the %g calibres the paper's table (its Ref. 5) suggests for "
-                     "a %s flight, stage %d%s",
-                     f->value, f->extra, where, cgw, f->limit, TABLE_ROWS[rec->governing],
-                     rec->stage,
-                     rec->slender ? ", with 1.0 added for a very long, slender vehicle" : "");
-        break;
+    case AERO_D_MARGIN_BELOW_RECOMMENDED: margin_sentence(r, s, f, where, cgw, b, cap); break;
     case AERO_D_MARGIN_WEATHERCOCK:
         snprintf(b, cap,
                  "the launch static margin is %.3g calibres (Barrowman) with %s, over %g: "

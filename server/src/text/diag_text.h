@@ -8,6 +8,8 @@
 #include "aero/diag.h"
 #include "aero/extended.h"
 #include "aero/stability.h"
+#include "aero/uncertainty.h"
+#include "api/analysis.h"
 #include "api/errors.h"
 #include "api/units.h"
 
@@ -15,7 +17,13 @@
 typedef struct {
     const aerod_unit *unit;               /* lengths are shown in it */
     const aero_stability_result *stab;    /* the stability findings' context, or NULL */
+    /* the margins' uncertainty the margin findings read (stab->has_uncertainty), or NULL */
+    const aero_uncertainty_summary *unc;
+    const aero_unc_point *unc_points;
 } aerod_text_ctx;
+
+/* The context of an analysis' findings. */
+aerod_text_ctx aerod_text_ctx_of(const aerod_analysis *a);
 
 /* The request's name of a field ("span", "sweep_angle_deg"); "" for NONE. */
 const char *aerod_field_name(aero_field f);
