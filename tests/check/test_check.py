@@ -9,6 +9,7 @@ POST /v1/check giving the same document as `aerod check --format json`.
 usage: test_check.py AEROD REPO_ROOT"""
 import http.client
 import json
+import math
 import os
 import pathlib
 import re
@@ -93,6 +94,8 @@ RULES = [
     ("fin_thickness", "warn", 0, {"FIN_THICKNESS_OUTSIDE_DATA": "warning"}, set()),
     ("damping_negative", "fail", 1, {"DAMPING_NEGATIVE": "warning", "MARGIN_NEGATIVE": "error"},
      set()),
+    ("worst_case_fails", "fail", 1, {"MARGIN_BELOW_MINIMUM": "error"},
+     {"MARGIN_BELOW_RECOMMENDED"}),
 ]
 for name, verdict, status, must, must_not in RULES:
     path = DATA / f"{name}.json"
@@ -201,6 +204,67 @@ rc, doc = check_json(*EXAMPLES)
 check("examples: no fail, no error", doc.get("counts", {}).get("fail") == 0 and
       doc["counts"]["error"] == 0, doc.get("counts"))
 
+# ---- Issue 15: a design that passes nominally and fails on its worst case ----
+# worst_case_fails.json: the 54 mm calm-day vehicle at 1.34322 cal nominal
+# (Barrowman, the lowest) with tolerances of 5 mm on the CG, 1 mm on the span,
+# 2 mm on the fin position. Its band at Barrowman's point is
+# sqrt(0.5144^2 + (5/54)^2 + (s_span x 1)^2 + (s_pos x 2)^2), s the reply's
+# own d(margin)/d(input) in cal/mm; the worst case, nominal less the band,
+# is under the one-calibre minimum: fail, and the message names the change.
+WC = DATA / "worst_case_fails.json"
+rc, out, _ = run(WC)
+check("worst case: exit 1", rc == 1, rc)
+check("worst case: FAIL", f"{WC}: FAIL" in out, out[:200])
+check("worst case: text gives both margins and the band's source",
+      "static margin: min 1.34 cal" in out and re.search(
+          r"worst case: 0\.8\d+ cal by Barrowman \(nominal 1\.34 there, band 0\.5\d+ cal: "
+          r"subsonic validation error 0\.514, tolerances 0\.1\d*\); the verdict read the "
+          r"worst-case margin", out), out)
+m = re.search(r"error MARGIN_BELOW_MINIMUM at /vehicle/mass/cg: the worst-case static margin "
+              r"is (0\.8\d+) calibres .*\(nominal 1\.34 less a band of (0\.5\d+) calibres from "
+              r"the subsonic validation error and the design's tolerances\).*for a worst case of "
+              r"1 calibres, move the CG ([\d.]+) mm forward, or add ([\d.]+) mm of fin span\n", out)
+check("worst case: the message names nominal, worst case, band, source and the changes", m, out)
+rc, out, _ = run("--nominal", WC)
+check("worst case --nominal: PASS, exit 0", rc == 0 and f"{WC}: PASS" in out and
+      "the verdict read the nominal margin" in out, out[:400])
+_, v = one(WC)
+st = v["stability"]
+u = st["uncertainty"]
+sens = u["sensitivities"]
+band = math.sqrt(0.5144 ** 2 + (5 * sens["cg"][0]) ** 2 + (1 * sens["fin_span"][0]) ** 2 +
+                 (2 * sens["fin_position"][0]) ** 2)
+check("worst case: d(margin)/d(cg) = -1/d = -1/54 cal/mm", abs(sens["cg"][0] + 1 / 54) < 1e-6,
+      sens["cg"][0])
+check("worst case: the band by hand from the sensitivities and tolerances",
+      st["worst_case_method"] == "barrowman" and abs(st["band_calibers"] - band) < 2e-5 and
+      abs(st["worst_case_margin_calibers"] - (1.34322 - band)) < 2e-5, (st["band_calibers"], band))
+changes = {c["input"]: c["change"] for c in u["changes"]}
+check("worst case: the CG change reaches 1 cal exactly: (1 - worst) x 54 mm",
+      abs(-changes["cg"] - (1 - st["worst_case_margin_calibers"]) * 54) < 1e-3, changes)
+# The fins are flush with the aft end (850 + 120 = 970 mm): moving them aft
+# (nor a longer root chord) is no change to offer.
+check("worst case: no fin move aft past the aft end", "fin_position" not in changes and
+      "root_chord" not in changes and "nose_length" in changes, changes)
+# The named changes, applied to the file: the CG's reaches the minimum (its
+# effect is exact); the span's is linear with the band held, and the margin
+# grows less than linearly with it: it closes over 90 % of the gap
+# (docs/uncertainty.md, "Limits found").
+base = json.loads(WC.read_text())
+gap = 1.0 - st["worst_case_margin_calibers"]
+for field, change, tol in (("cg", changes["cg"], 1e-4), ("span", changes["fin_span"], 0.1 * gap)):
+    req = json.loads(json.dumps(base))
+    if field == "cg":
+        req["vehicle"]["mass"]["cg"] += change
+    else:
+        req["vehicle"]["fin_sets"][0][field] += change
+    rc, out, _ = run("--format", "json", "-", stdin=json.dumps(req).encode())
+    after = json.loads(out)["vehicles"][0]
+    worst = after["stability"]["worst_case_margin_calibers"]
+    check(f"worst case: {field} changed by {change:.4g} mm reaches 1 cal ({worst})",
+          abs(worst - 1.0) < tol and (field != "cg" or (after["verdict"] == "pass" and rc == 0)),
+          worst)
+
 # ---- Exit codes ----
 rc, _, _ = run(DATA / "pass_calm.json", DATA / "below_recommended_windy.json")
 check("pass + warn: 0", rc == 0, rc)
@@ -231,13 +295,23 @@ rc, out, _ = run("--help")
 check("--help: 0", rc == 0 and "--min-margin" in out and "exit status" in out)
 rc, out, _ = run("-", stdin=(DATA / "pass_calm.json").read_bytes())
 check("stdin", rc == 0 and "-: PASS" in out, out)
-rc, out, _ = run("--min-margin=0.5", DATA / "below_minimum.json")
+# below_minimum's nominal 0.806 cal less its band 0.514 (Barrowman's subsonic
+# validation error) is 0.292 cal, under 0.5 too: the minimum of 0.5 passes
+# the nominal margin only (issue 15: the worst case is the default).
+rc, out, _ = run("--min-margin=0.5", "--nominal", DATA / "below_minimum.json")
 check("--opt=value form", rc == 0, out)
 
 # ---- Flags override the file ----
-_, v = one(DATA / "below_minimum.json", "--min-margin", "0.5")
+_, v = one(DATA / "below_minimum.json", "--min-margin", "0.5", "--nominal")
 check("--min-margin 0.5: no longer under the minimum",
       "MARGIN_BELOW_MINIMUM" not in codes(v) and v["verdict"] == "warn", sorted(codes(v)))
+_, w = one(DATA / "below_minimum.json", "--min-margin", "0.5")
+st = w["stability"]
+check("--min-margin 0.5: the worst case 0.806 - 0.514 = 0.292 still under it",
+      "MARGIN_BELOW_MINIMUM" in codes(w) and w["verdict"] == "fail" and
+      abs(st["worst_case_margin_calibers"] - 0.292) < 5e-4 and
+      abs(st["min_static_margin_calibers"] - st["band_calibers"] -
+          st["worst_case_margin_calibers"]) < 1e-5, st.get("worst_case_margin_calibers"))
 check("--min-margin in the thresholds",
       v["stability"]["thresholds"]["min_margin_calibers"] == 0.5)
 _, v = one(DATA / "pass_recommended_calm.json", "--profile", "windy")
@@ -267,10 +341,11 @@ _, v = one(DATA / "slender.json", "--slender-calibers", "30")
 check("--slender-calibers 30", "SLENDER_VEHICLE" not in codes(v))
 # The same thresholds from the request's flight object.
 req = json.loads((DATA / "below_minimum.json").read_text())
-req["flight"] = {"min_margin_calibers": 0.5}
+req["flight"] = {"min_margin_calibers": 0.5, "verdict_margin": "nominal"}
 rc, out, _ = run("--format", "json", "-", stdin=json.dumps(req).encode())
 v = json.loads(out)["vehicles"][0]
 check("flight.min_margin_calibers", "MARGIN_BELOW_MINIMUM" not in codes(v), sorted(codes(v)))
+check("flight.verdict_margin", v["stability"]["verdict_margin"] == "nominal")
 req["flight"] = {"min_margin_calibers": 0.5, "bogus": 1}
 rc, out, _ = run("--format", "json", "-", stdin=json.dumps(req).encode())
 v = json.loads(out)["vehicles"][0]
@@ -397,8 +472,19 @@ if root is not None:
     if props is not None:
         pairs = [(q.get("name"), q.get("value")) for q in props]
         check("junit: warn case verdict property", pairs[:1] == [("verdict", "warn")], pairs)
-        check("junit: warn case warning properties", [v for n, v in pairs[1:]] == want and
-              all(n == "warning" for n, _ in pairs[1:]), pairs)
+        check("junit: warn case warning properties",
+              [v for n, v in pairs[5:]] == want and all(n == "warning" for n, _ in pairs[5:]),
+              pairs)
+        # the margins (issue 15): 1.34322 nominal less the band 0.5144 (Barrowman's
+        # subsonic validation error) = 0.82882, and which one the verdict read
+        margins = dict(pairs[1:5])
+        check("junit: margin properties",
+              list(margins) == ["static_margin_calibers", "worst_case_margin_calibers",
+                                "band_calibers", "verdict_margin"] and
+              abs(float(margins["static_margin_calibers"]) - float(margins["band_calibers"]) -
+                  float(margins["worst_case_margin_calibers"])) < 2e-6 and
+              margins["band_calibers"] == "0.5144" and margins["verdict_margin"] == "nominal",
+              margins)
     sysout = warn_case.find("system-out")
     check("junit: warn case system-out has a line per warning",
           sysout is not None and (sysout.text or "").splitlines() == want,
@@ -504,6 +590,7 @@ def post(port, path, body, method="POST"):
         c.close()
 
 
+ALL_BLOCKS = "summary,vehicle,barrowman,extended,drag,stability,warnings,uncertainty"
 daemon, port = start()
 try:
     for name in ("pass_calm", "unstable", "hybrid_cg_aft", "below_recommended_windy"):
@@ -513,7 +600,8 @@ try:
         cli.pop("file", None)
         check(f"POST /v1/check {name}: 200", status == 200, status)
         check(f"POST /v1/check {name}: same as the CLI", json.loads(reply) == cli)
-        status, _, reply = post(port, "/v1/analyze?min_severity=info", body)
+        # check always computes the margins' sensitivities; analyze when asked
+        status, _, reply = post(port, "/v1/analyze?min_severity=info&include=" + ALL_BLOCKS, body)
         a = json.loads(reply)
         check(f"analyze {name}: the stability block", a.get("stability") == cli["stability"])
         # analyze also runs the drag build-up, whose notes check does not need

@@ -127,6 +127,26 @@ static int unpropagated(aerod_errors *errs)
     return 400;
 }
 
+/* Whether the vehicle with change x of input i is still a valid case: a
+ * change that moves fins flush with the aft end further aft, say, is no
+ * fix to offer. The fin inputs change every fin set (uncertainty.h). */
+static bool feasible(const aerod_analysis *a, aero_unc_input i, double x, aero_uncertainty_work *w)
+{
+    w->c = a->p.c;
+    aero_vehicle *v = &w->c.vehicle;
+    for (size_t j = 0; j < v->n_fin_sets; ++j) {
+        aero_fin_set *f = &v->fin_sets[j];
+        bool outline = f->planform == AERO_PLANFORM_FREE_FORM;
+        if (i == AERO_UNC_FIN_POSITION)
+            f->position += x;
+        else if (i == AERO_UNC_FIN_SPAN && !outline)
+            f->span += x;
+        else if (i == AERO_UNC_ROOT_CHORD && !outline)
+            f->root_chord += x;
+    }
+    return aero_case_prepare(&w->c, &w->p, NULL) == AERO_OK;
+}
+
 /* The perturbed analyses, in heap room (about 33 kB: not on a worker's
  * stack). A case whose perturbation breaks a rule keeps the bands alone,
  * unless a fin tolerance needed it. */
@@ -138,6 +158,11 @@ static int run_sensitivities(aerod_analysis *a, const aero_uncertainty_input *in
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
     aero_uncertainty_summary s;
     aero_status st = aero_uncertainty_linear(in, work, a->unc, &s);
+    static const aero_unc_input FINS[] = {AERO_UNC_FIN_POSITION, AERO_UNC_FIN_SPAN,
+                                          AERO_UNC_ROOT_CHORD};
+    for (size_t j = 0; st == AERO_OK && j < sizeof FINS / sizeof FINS[0]; ++j)
+        if (s.has_change[FINS[j]] && !feasible(a, FINS[j], s.change[FINS[j]], work))
+            s.has_change[FINS[j]] = false;
     aerod_free(work);
     const aero_tolerances *t = &a->p.c.tolerances;
     bool fins = t->fin_position > 0.0 || t->fin_span > 0.0 || t->fin_thickness > 0.0;

@@ -166,6 +166,8 @@ static void apply_overrides(const aerod_check_overrides *o, aerod_request *r)
     }
     if (o->has_weathercock)
         l->weathercock = o->weathercock;
+    if (o->nominal)
+        l->nominal_margin = true;
     if (o->has_slender_calibers)
         l->slender_calibers = o->slender_calibers;
     if (o->has_gust_limit)

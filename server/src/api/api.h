@@ -80,6 +80,7 @@ typedef struct {
     double wind_speed;              /* m/s */
     bool has_rail_exit_speed;
     double rail_exit_speed;         /* m/s */
+    bool nominal;                   /* the thresholds on the nominal margin (--nominal) */
 } aerod_check_overrides;
 
 /* POST /v1/check with the overrides (NULL: none), for `aerod check`: as

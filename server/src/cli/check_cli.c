@@ -32,6 +32,8 @@ static void usage(FILE *f)
           "  --format text|json|junit|github  report format (default text)\n"
           "  --strict                  a warn verdict fails the check too\n"
           "  --verbose                 every note of the methods too (text, junit, github)\n"
+          "  --nominal                 the margin thresholds on the nominal margin, not the\n"
+          "                            worst case (nominal less its band; flight.verdict_margin)\n"
           "  --min-margin CAL          minimum static margin, calibres (default 1.0, the paper's "
           "one calibre)\n"
           "  --recommended-margin CAL  replaces the suggested-margin table's value\n"
@@ -171,7 +173,8 @@ static bool option(check_options *o, const char *arg, const char *next, int *use
     name[nl] = '\0';
     const char *val = eq ? eq + 1 : next;
     *used = eq ? 1 : 2;
-    if (strcmp(name, "--strict") == 0 || strcmp(name, "--verbose") == 0) {
+    if (strcmp(name, "--strict") == 0 || strcmp(name, "--verbose") == 0 ||
+        strcmp(name, "--nominal") == 0) {
         if (eq) {
             fprintf(stderr, "aerod check: %s takes no value\n", name);
             return false;
@@ -179,8 +182,10 @@ static bool option(check_options *o, const char *arg, const char *next, int *use
         *used = 1;
         if (name[2] == 's')
             o->strict = true;
-        else
+        else if (name[2] == 'v')
             o->verbose = true;
+        else
+            ov->nominal = true;
         return true;
     }
     double v = 0.0;

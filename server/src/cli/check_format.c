@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli/check.h"
+#include "json/jw.h"
 #include "text/diag_text.h"
 
 static const char *vehicle_name(const check_item *it) { return it->a ? it->a->name : ""; }
@@ -45,6 +46,31 @@ static const char *upper(check_verdict v)
 
 /* ---- Text ------------------------------------------------------------- */
 
+/* "worst case 0.829 cal by Barrowman (nominal 1.34, band 0.514 cal: subsonic
+ * validation error); the verdict read the worst case". */
+static void text_worst_case(FILE *f, const check_item *it)
+{
+    const aerod_analysis *a = it->a;
+    const aero_uncertainty_summary *u = &a->unc_summary;
+    const aero_unc_point *p = &a->unc[u->worst_point];
+    char where[32] = "by Barrowman";
+    if (p->method == AERO_METHOD_EXTENDED)
+        snprintf(where, sizeof where, "at Mach %g", p->mach);
+    const char *regime = p->mach <= 0.8 ? "subsonic" : p->mach < 1.2 ? "transonic" : "supersonic";
+    fprintf(f, "  worst case: %.3g cal %s (nominal %.3g there, band %.3g cal: ", u->worst_min,
+            where, p->margin, u->band_at_worst);
+    if (p->method_source == AERO_UNC_SOURCE_VALIDATION)
+        fprintf(f, "%s validation error %.3g", regime, p->method_band);
+    else if (p->method_source == AERO_UNC_SOURCE_PAPER)
+        fprintf(f, "paper section 8 %.3g", p->method_band);
+    else
+        fprintf(f, "no method band");
+    if (p->input_band > 0.0)
+        fprintf(f, ", tolerances %.3g", p->input_band);
+    fprintf(f, "); the verdict read the %s margin\n",
+            a->p.c.limits.nominal_margin ? "nominal" : "worst-case");
+}
+
 static void text_summary(FILE *f, const check_item *it)
 {
     const aero_stability_result *s = &it->a->stab;
@@ -65,6 +91,8 @@ static void text_summary(FILE *f, const check_item *it)
                     "%s at %g %s\n",
                     s->min.calibers, s->min.percent_length, src, aerod_len(it->a, c->x), units);
     }
+    if (it->a->has_unc)
+        text_worst_case(f, it);
     const aero_stab_recommendation *rec = &s->rec;
     fprintf(f, "  recommended margin %g cal (%s, stage %d%s%s), minimum %g cal\n", rec->recommended,
             aero_profile_name(rec->governing), rec->stage, rec->slender ? ", slender +1.0" : "",
@@ -295,6 +323,8 @@ void check_write_github(FILE *f, const check_item *items, size_t n, const check_
         github_diags(f, it, o);
         fprintf(f, "%s: %s%s%s%s\n", it->path, upper(it->verdict), *vehicle_name(it) ? " (" : "",
                 vehicle_name(it), *vehicle_name(it) ? ")" : "");
+        if (it->a->has_unc)
+            text_worst_case(f, it);
     }
     summary_line(f, items, n, o, exit_status);
 }
@@ -396,6 +426,26 @@ static void junit_import_line(FILE *f, const check_item *it, const char *code,
     fputc('\n', f);
 }
 
+/* The nominal and worst-case margins, the band and which one the verdict
+ * read, as properties of the test case. */
+static void junit_margin_properties(FILE *f, const aerod_analysis *a)
+{
+    const aero_uncertainty_summary *u = &a->unc_summary;
+    char v[JW_NUMBER_MAX + 1];
+    const struct {
+        const char *name;
+        double x;
+    } P[] = {{"static_margin_calibers", a->stab.min.calibers},
+             {"worst_case_margin_calibers", u->worst_min},
+             {"band_calibers", u->band_at_worst}};
+    for (size_t i = 0; i < sizeof P / sizeof P[0]; ++i) {
+        v[jw_format_number(P[i].x, v)] = '\0';
+        fprintf(f, "        <property name=\"%s\" value=\"%s\"/>\n", P[i].name, v);
+    }
+    fprintf(f, "        <property name=\"verdict_margin\" value=\"%s\"/>\n",
+            a->p.c.limits.nominal_margin ? "nominal" : "worst_case");
+}
+
 /* A checked vehicle's verdict and warnings as the test case's <properties>
  * (verdict, then one "warning" property per line) and the same lines in its
  * <system-out>: the design's import warnings, then every diagnostic the text
@@ -409,6 +459,8 @@ static void junit_case_warnings(FILE *f, const check_item *it, const check_optio
         fputs("      <properties>\n", f);
         fprintf(f, "        <property name=\"verdict\" value=\"%s\"/>\n",
                 check_verdict_name(it->verdict));
+        if (it->a->has_unc)
+            junit_margin_properties(f, it->a);
         import_warnings(f, it, junit_import_property);
         for (size_t i = 0; i < ds->n; ++i) {
             if (!shown(&ds->items[i], o))

@@ -577,13 +577,14 @@ static int change_words(const aerod_text_ctx *r, aero_unc_input i, double x, cha
 }
 
 /* "; for a worst case of 1 calibres, move the CG 28 mm forward, or add 11
- * mm of fin span, or ...": the
+ * mm of fin span, or ...": the nose length's change (which moves the CG
+ * too) is left to the reply; the
  * first three changes the analysis found, in the order a builder reaches
  * for them; the reply's stability.uncertainty.changes holds every one. */
 static void changes_words(const aerod_text_ctx *r, char *b, size_t cap)
 {
     static const aero_unc_input ORDER[] = {AERO_UNC_CG, AERO_UNC_FIN_SPAN, AERO_UNC_FIN_POSITION,
-                                           AERO_UNC_ROOT_CHORD, AERO_UNC_NOSE_LENGTH};
+                                           AERO_UNC_ROOT_CHORD};
     const aero_uncertainty_summary *s = r->unc;
     size_t n = 0, len = 0;
     b[0] = '\0';
@@ -615,15 +616,17 @@ static void uncertain_margin_words(const aerod_text_ctx *r, const aero_stability
     const aero_unc_point *w = &r->unc_points[r->unc->worst_point];
     char src[96];
     band_source_words(u, src, sizeof src);
-    char lowest[96] = "";
+    char lowest[96] = "", at[32] = "by Barrowman";
+    if (w->method == AERO_METHOD_EXTENDED)
+        snprintf(at, sizeof at, "at Mach %g", w->mach);
     if (s->used_point != r->unc->nominal_point)
         snprintf(lowest, sizeof lowest, "; the nominal margin is lowest, %.3g calibres, %s",
                  r->unc->nominal_min, r->unc->nominal_point == 0 ? "by Barrowman" : "elsewhere");
     if (s->limits.nominal_margin)
         snprintf(b, cap,
                  "the nominal static margin is %.3g calibres (%.3g %% of the length) %s with %s "
-                 "(worst case %.3g calibres, less a band of %.3g from %s, at Mach %g)",
-                 f->value, f->extra, where, cgw, w->worst, w->band, src, w->mach);
+                 "(worst case %.3g calibres %s, less a band of %.3g from %s)",
+                 f->value, f->extra, where, cgw, w->worst, at, w->band, src);
     else
         snprintf(b, cap,
                  "the worst-case static margin is %.3g calibres (%.3g %% of the length) %s with "
