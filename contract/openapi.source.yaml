@@ -195,7 +195,10 @@ paths:
                           "percent": 25.3228,
                           "method": "barrowman",
                           "cg": "cg",
-                          "cg_position": 175
+                          "cg_position": 175,
+                          "worst_case_calibers": 2.65095,
+                          "band_calibers": 0.5144,
+                          "verdict_margin": "worst_case"
                         },
                         "launch": {
                           "mach": 0.1,
@@ -852,6 +855,11 @@ paths:
                         "method": "barrowman",
                         "at_cg": "cg",
                         "cg": 175,
+                        "worst_case_margin_calibers": 2.65095,
+                        "worst_case_at_mach": 0,
+                        "worst_case_method": "barrowman",
+                        "band_calibers": 0.5144,
+                        "verdict_margin": "worst_case",
                         "reasons": [
                           {
                             "code": "GUST_ANGLE_HIGH",
@@ -1006,6 +1014,85 @@ paths:
                             }
                           }
                         ],
+                        "uncertainty": {
+                          "propagation": "linear",
+                          "step_calibers": 0.001,
+                          "combination": "root_sum_square",
+                          "points": {
+                            "method": [
+                              "barrowman",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended"
+                            ],
+                            "mach": [
+                              0,
+                              0.1,
+                              0.2,
+                              0.3,
+                              0.4,
+                              0.5
+                            ],
+                            "cp": [
+                              250.968,
+                              251.581,
+                              251.872,
+                              252.112,
+                              252.335,
+                              252.604
+                            ],
+                            "margin_calibers": [
+                              3.16535,
+                              3.19085,
+                              3.20299,
+                              3.21299,
+                              3.22229,
+                              3.23351
+                            ],
+                            "worst_case_calibers": [
+                              2.65095,
+                              2.67625,
+                              2.68839,
+                              2.69839,
+                              2.70769,
+                              2.71891
+                            ],
+                            "band_calibers": [
+                              0.5144,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146
+                            ],
+                            "method_band_calibers": [
+                              0.5144,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146
+                            ],
+                            "method_band_source": [
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation"
+                            ],
+                            "input_band_calibers": [
+                              0,
+                              0,
+                              0,
+                              0,
+                              0,
+                              0
+                            ]
+                          }
+                        },
                         "gust": {
                           "wind_speed": 3,
                           "gust_speed": 3,
@@ -1559,6 +1646,11 @@ paths:
                         "method": "barrowman",
                         "at_cg": "cg_positions[2]",
                         "cg": 660,
+                        "worst_case_margin_calibers": 1.77327,
+                        "worst_case_at_mach": 0,
+                        "worst_case_method": "barrowman",
+                        "band_calibers": 0.5144,
+                        "verdict_margin": "worst_case",
                         "reasons": [],
                         "thresholds": {
                           "min_margin_calibers": 1,
@@ -1811,6 +1903,182 @@ paths:
                             "gust_margin_calibers": 2.33107
                           }
                         ],
+                        "uncertainty": {
+                          "propagation": "linear",
+                          "step_calibers": 0.001,
+                          "combination": "root_sum_square",
+                          "points": {
+                            "method": [
+                              "barrowman",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended",
+                              "extended"
+                            ],
+                            "mach": [
+                              0,
+                              0.1,
+                              0.2,
+                              0.3,
+                              0.4,
+                              0.5,
+                              0.6,
+                              0.7
+                            ],
+                            "cp": [
+                              783.534,
+                              794.894,
+                              796.329,
+                              797.245,
+                              797.886,
+                              798.586,
+                              798.999,
+                              799.989
+                            ],
+                            "margin_calibers": [
+                              2.28767,
+                              2.49804,
+                              2.52461,
+                              2.54157,
+                              2.55344,
+                              2.56641,
+                              2.57405,
+                              2.59239
+                            ],
+                            "worst_case_calibers": [
+                              1.77327,
+                              1.98134,
+                              2.01001,
+                              2.02697,
+                              2.03884,
+                              2.05181,
+                              2.05945,
+                              2.07779
+                            ],
+                            "band_calibers": [
+                              0.5144,
+                              0.516692,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146
+                            ],
+                            "method_band_calibers": [
+                              0.5144,
+                              0.516692,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146,
+                              0.5146
+                            ],
+                            "method_band_source": [
+                              "validation",
+                              "paper_section_8",
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation",
+                              "validation"
+                            ],
+                            "input_band_calibers": [
+                              0,
+                              0,
+                              0,
+                              0,
+                              0,
+                              0,
+                              0,
+                              0
+                            ]
+                          },
+                          "sensitivities": {
+                            "cg": [
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185,
+                              -0.0185185
+                            ],
+                            "fin_span": [
+                              0.0501199,
+                              0.0402101,
+                              0.0399192,
+                              0.0398218,
+                              0.0398848,
+                              0.0400007,
+                              0.0403026,
+                              0.0405118
+                            ],
+                            "root_chord": [
+                              0.00514731,
+                              0.00583543,
+                              0.00575427,
+                              0.00563309,
+                              0.00546685,
+                              0.00524678,
+                              0.00496593,
+                              0.00460743
+                            ],
+                            "fin_position": [
+                              0.0157666,
+                              0.0157445,
+                              0.0158153,
+                              0.0158553,
+                              0.0158841,
+                              0.015911,
+                              0.0159295,
+                              0.0159613
+                            ],
+                            "nose_length": [
+                              -0.00146954,
+                              -0.00163096,
+                              -0.00158322,
+                              -0.0015516,
+                              -0.00152889,
+                              -0.00151517,
+                              -0.00150087,
+                              -0.00148001
+                            ]
+                          },
+                          "changes": [
+                            {
+                              "input": "cg",
+                              "change": 0,
+                              "threshold_calibers": 1.5
+                            },
+                            {
+                              "input": "fin_span",
+                              "change": 0,
+                              "threshold_calibers": 1.5
+                            },
+                            {
+                              "input": "root_chord",
+                              "change": 0,
+                              "threshold_calibers": 1.5
+                            },
+                            {
+                              "input": "fin_position",
+                              "change": 0,
+                              "threshold_calibers": 1.5
+                            },
+                            {
+                              "input": "nose_length",
+                              "change": 0,
+                              "threshold_calibers": 1.5
+                            }
+                          ]
+                        },
                         "gust": {
                           "wind_speed": 5,
                           "gust_speed": 6,
