@@ -1,7 +1,5 @@
 #include "json/json_uncertainty.h"
 
-#include <stddef.h>
-
 #include "json/json_stability.h"
 
 const char *aerod_verdict_margin_name(const aerod_analysis *a)
@@ -26,15 +24,39 @@ static double per_unit(const aerod_analysis *a, double per_metre)
     return per_metre / aerod_len(a, 1.0);
 }
 
-/* One column of the points: the double at offset of each, a length
- * (shown in the request's unit) or not. */
-static void column(jw *w, const aerod_analysis *a, const char *key, size_t offset, bool length)
+/* The columns of the points, by name. */
+typedef enum {
+    COL_MACH,
+    COL_CP,
+    COL_MARGIN,
+    COL_WORST,
+    COL_BAND,
+    COL_METHOD_BAND,
+    COL_INPUT_BAND
+} col;
+
+static double value_of(const aero_unc_point *u, col c)
+{
+    switch (c) {
+    case COL_MACH: return u->mach;
+    case COL_CP: return u->cp;
+    case COL_MARGIN: return u->margin;
+    case COL_WORST: return u->worst;
+    case COL_BAND: return u->band;
+    case COL_METHOD_BAND: return u->method_band;
+    case COL_INPUT_BAND: return u->input_band;
+    }
+    return 0.0;
+}
+
+/* One column of the points; the CP is a length (the request's unit). */
+static void column(jw *w, const aerod_analysis *a, const char *key, col c)
 {
     jw_key(w, key);
     jw_array(w);
     for (size_t k = 0; k < a->n_unc; ++k) {
-        double v = *(const double *)((const char *)&a->unc[k] + offset);
-        jw_number(w, length ? aerod_len(a, v) : v);
+        double v = value_of(&a->unc[k], c);
+        jw_number(w, c == COL_CP ? aerod_len(a, v) : v);
     }
     jw_array_end(w);
 }
@@ -48,18 +70,18 @@ static void write_points(jw *w, const aerod_analysis *a)
     for (size_t k = 0; k < a->n_unc; ++k)
         jw_string(w, aerod_method_name(a->unc[k].method));
     jw_array_end(w);
-    column(w, a, "mach", offsetof(aero_unc_point, mach), false);
-    column(w, a, "cp", offsetof(aero_unc_point, cp), true);
-    column(w, a, "margin_calibers", offsetof(aero_unc_point, margin), false);
-    column(w, a, "worst_case_calibers", offsetof(aero_unc_point, worst), false);
-    column(w, a, "band_calibers", offsetof(aero_unc_point, band), false);
-    column(w, a, "method_band_calibers", offsetof(aero_unc_point, method_band), false);
+    column(w, a, "mach", COL_MACH);
+    column(w, a, "cp", COL_CP);
+    column(w, a, "margin_calibers", COL_MARGIN);
+    column(w, a, "worst_case_calibers", COL_WORST);
+    column(w, a, "band_calibers", COL_BAND);
+    column(w, a, "method_band_calibers", COL_METHOD_BAND);
     jw_key(w, "method_band_source");
     jw_array(w);
     for (size_t k = 0; k < a->n_unc; ++k)
         jw_string(w, aero_unc_source_name(a->unc[k].method_source));
     jw_array_end(w);
-    column(w, a, "input_band_calibers", offsetof(aero_unc_point, input_band), false);
+    column(w, a, "input_band_calibers", COL_INPUT_BAND);
     jw_object_end(w);
 }
 
