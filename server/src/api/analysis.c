@@ -3,6 +3,7 @@
 
 #include "text/messages.h"
 
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -132,10 +133,12 @@ static void check_units(aerod_analysis *a)
 int aerod_analysis_run(aerod_run run, const aerod_request *req, aerod_analysis **out,
                        aerod_errors *errs)
 {
-    aerod_analysis *a = aerod_calloc(1, sizeof *a);
+    aerod_analysis *a = aerod_malloc(sizeof *a);
     *out = a;
     if (!a)
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
+    /* The diagnostics' store is written before it is read: 32 kB not zeroed. */
+    memset(a, 0, offsetof(aerod_analysis, diag_store));
     a->unit = req->unit;
     memcpy(a->name, req->name, sizeof a->name);
     a->diags = aero_diags_over(a->diag_store, AEROD_MAX_DIAGS);
