@@ -6,6 +6,7 @@
 #include "bench_io.h"
 
 #include "api/api.h"
+#include "mem/alloc.h"
 
 int main(int argc, char **argv)
 {
@@ -13,6 +14,7 @@ int main(int argc, char **argv)
     const char *path = argc > 2 ? argv[2] : AEROD_DATA_DIR "/alpha3.json";
     if (iterations < 1)
         iterations = 1;
+    aerod_alloc_init();   /* cJSON through the server's allocator, as in the daemon */
     size_t len;
     char *body = bench_read(path, &len);
     aerod_api_limits limits = aerod_api_default_limits();

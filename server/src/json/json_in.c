@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "json/jw.h"
 #include "mem/alloc.h"
 #include "text/diag_text.h"
 #include "json/json_in_drag.h"
@@ -375,7 +376,7 @@ static size_t read_sweep(walk *w, const cJSON *item, const char *key, double lo,
         } else {
             for (const cJSON *it = item->child; it; it = it->next, ++n) {
                 char idx[24];
-                snprintf(idx, sizeof idx, "%zu", n);
+                jw_indexed(idx, sizeof idx, "", n, "");
                 walk_real(w, it, idx, true, &out[n]);
             }
         }
@@ -485,7 +486,7 @@ static void read_cg_positions(walk *w, const cJSON *arr, const aerod_unit *u, ae
             size_t n = 0;
             for (const cJSON *it = arr->child; it; it = it->next, ++n) {
                 char idx[24];
-                snprintf(idx, sizeof idx, "%zu", n);
+                jw_indexed(idx, sizeof idx, "", n, "");
                 aerod_read_length(w, it, idx, true, u, &fl->cg_positions[n]);
             }
             fl->n_cg_positions = n;
@@ -619,14 +620,17 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
     }
     const char *end = NULL;
     unsigned long failed = aerod_alloc_now().failures;
+    aerod_json_arena_begin(len);
     cJSON *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
     /* cJSON answers NULL for a node it could not allocate too: that is no
      * fault of the request's. */
     if (!root && aerod_alloc_now().failures != failed) {
+        aerod_json_arena_end();
         aerod_errors_add(errs, "out_of_memory", NULL, "", AEROD_MSG_OUT_OF_MEMORY);
         return false;
     }
     if (!root) {
+        aerod_json_arena_end();
         size_t off = end && end >= text ? (size_t)(end - text) : 0;
         aerod_errors_add_json(errs, text, len, off, "malformed JSON");
         return false;
@@ -660,6 +664,7 @@ bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *l
         read_view(&w, f[5], f[6], &req->view);
     }
     cJSON_Delete(root);
+    aerod_json_arena_end();
     if (errs->total)
         limit_errors(req, errs);
     return errs->total == 0;

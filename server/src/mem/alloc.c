@@ -4,6 +4,7 @@
 #include <cjson/cJSON.h>
 #include <libxml/xmlmemory.h>
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -111,9 +112,102 @@ void aerod_zfree(void *opaque, void *p)
     aerod_free(p);
 }
 
+/* One parse's cJSON nodes and strings come from a few large blocks of this
+ * thread (aerod_json_arena_begin): a request's hundred-odd nodes then cost
+ * one or two allocations instead of a malloc and a free each. The blocks
+ * come from aerod_malloc, so they are counted and can be made to fail. */
+typedef struct arena_block {
+    struct arena_block *next;
+    size_t used, cap;
+    max_align_t data[];
+} arena_block;
+
+static _Thread_local struct {
+    arena_block *head;
+    size_t next_cap;
+    bool on;
+} arena;
+
+/* A node is 64 bytes and a key or string a few more: about 16 bytes of tree
+ * per byte of JSON; later blocks double. */
+#define ARENA_BYTES_PER_BYTE 16
+#define ARENA_FIRST_MIN 1024
+#define ARENA_FIRST_MAX 65536
+#define ARENA_ALIGN sizeof(max_align_t)
+
+void aerod_json_arena_begin(size_t text_len)
+{
+    size_t cap = ARENA_FIRST_MAX;
+    if (text_len < (ARENA_FIRST_MAX - ARENA_FIRST_MIN) / ARENA_BYTES_PER_BYTE)
+        cap = ARENA_FIRST_MIN + ARENA_BYTES_PER_BYTE * text_len;
+    arena.head = NULL;
+    arena.next_cap = cap;
+    arena.on = true;
+}
+
+void aerod_json_arena_end(void)
+{
+    while (arena.head) {
+        arena_block *next = arena.head->next;
+        aerod_free(arena.head);
+        arena.head = next;
+    }
+    arena.on = false;
+}
+
+static arena_block *arena_grow(size_t need)
+{
+    size_t cap = arena.next_cap;
+    while (cap < need && cap <= (size_t)-1 / 4)
+        cap *= 2;
+    if (cap < need || cap > (size_t)-1 - sizeof(arena_block))
+        return NULL;
+    arena_block *b = aerod_malloc(sizeof *b + cap);
+    if (!b)
+        return NULL;
+    b->next = arena.head;
+    b->used = 0;
+    b->cap = cap;
+    arena.head = b;
+    arena.next_cap = cap <= (size_t)-1 / 4 ? 2 * cap : cap;
+    return b;
+}
+
+static void *json_malloc(size_t n)
+{
+    if (!arena.on)
+        return aerod_malloc(n);
+    if (n > (size_t)-1 - ARENA_ALIGN)
+        return NULL;
+    size_t need = (n + ARENA_ALIGN - 1) / ARENA_ALIGN * ARENA_ALIGN;
+    arena_block *b = arena.head;
+    if ((!b || b->cap - b->used < need) && !(b = arena_grow(need)))
+        return NULL;
+    void *p = (char *)b->data + b->used;
+    b->used += need;
+    return p;
+}
+
+static bool in_arena(const void *p)
+{
+    for (const arena_block *b = arena.head; b; b = b->next) {
+        const char *lo = (const char *)b->data;
+        if ((const char *)p >= lo && (const char *)p < lo + b->cap)
+            return true;
+    }
+    return false;
+}
+
+/* The arena's blocks are freed whole, at its end. */
+static void json_free(void *p)
+{
+    if (!arena.on || !in_arena(p))
+        aerod_free(p);
+}
+
 void aerod_alloc_init(void)
 {
-    cJSON_Hooks hooks = {.malloc_fn = aerod_malloc, .free_fn = aerod_free};
+    cJSON_Hooks hooks = {.malloc_fn = json_malloc, .free_fn = json_free};
     cJSON_InitHooks(&hooks);
     xmlMemSetup(aerod_free, xml_malloc, xml_realloc, xml_strdup);
 }

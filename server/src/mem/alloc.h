@@ -31,6 +31,13 @@ void aerod_zfree(void *opaque, void *p);
  * repeated. */
 void aerod_alloc_init(void);
 
+/* Between these, on this thread, cJSON's nodes and strings come from large
+ * blocks freed together at the end (cJSON_Delete frees nothing of them):
+ * for one parse and walk of a document of text_len bytes, whose tree must
+ * not outlive the end. Not nested. */
+void aerod_json_arena_begin(size_t text_len);
+void aerod_json_arena_end(void);
+
 /* This thread's allocations so far: calls (malloc, calloc, strdup, realloc)
  * but libxml2's, libxml2's, bytes asked for, blocks taken and not yet freed,
  * and calls that failed (returned NULL), whether injected or real. */
