@@ -127,15 +127,23 @@ static double col_c_cp_tol(const aero_extended_point *p, size_t i, const aerod_a
 
 void aerod_ext_component_name(aero_ext_kind k, size_t index, char *buf, size_t cap)
 {
+    const char *name = "", *indexed = NULL;
     switch (k) {
-    case AERO_EXT_FOREBODY: snprintf(buf, cap, "forebody"); break;
-    case AERO_EXT_CROSSFLOW: snprintf(buf, cap, "crossflow"); break;
-    case AERO_EXT_VISCOUS_DISPLACEMENT: snprintf(buf, cap, "viscous_displacement"); break;
-    case AERO_EXT_VISCOUS_FRICTION: snprintf(buf, cap, "viscous_friction"); break;
-    case AERO_EXT_FIN_SET: snprintf(buf, cap, "fin_sets[%zu]", index); break;
-    case AERO_EXT_CARRY_OVER: snprintf(buf, cap, "carry_over[%zu]", index); break;
-    case AERO_EXT_BOATTAIL: snprintf(buf, cap, "boattail"); break;
-    case AERO_EXT_TRANSITION: snprintf(buf, cap, "transitions[%zu]", index); break;
+    case AERO_EXT_FOREBODY: name = "forebody"; break;
+    case AERO_EXT_CROSSFLOW: name = "crossflow"; break;
+    case AERO_EXT_VISCOUS_DISPLACEMENT: name = "viscous_displacement"; break;
+    case AERO_EXT_VISCOUS_FRICTION: name = "viscous_friction"; break;
+    case AERO_EXT_FIN_SET: indexed = "fin_sets["; break;
+    case AERO_EXT_CARRY_OVER: indexed = "carry_over["; break;
+    case AERO_EXT_BOATTAIL: name = "boattail"; break;
+    case AERO_EXT_TRANSITION: indexed = "transitions["; break;
+    }
+    if (indexed) {
+        jw_indexed(buf, cap, indexed, index, "]");
+    } else if (cap > 0) {
+        size_t n = strlen(name) < cap ? strlen(name) : cap - 1;
+        memcpy(buf, name, n);
+        buf[n] = '\0';
     }
 }
 

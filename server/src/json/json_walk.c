@@ -1,4 +1,5 @@
 #include "json/json_walk.h"
+#include "json/jw.h"
 
 #include "text/messages.h"
 #include "text/suggest.h"
@@ -52,7 +53,7 @@ size_t walk_push_key(walk *w, const char *key) { return push(w, key, true); }
 size_t walk_push_index(walk *w, size_t index)
 {
     char buf[24];
-    snprintf(buf, sizeof buf, "%zu", index);
+    jw_indexed(buf, sizeof buf, "", index, "");
     return push(w, buf, false);
 }
 

@@ -262,8 +262,12 @@ void jw_number(jw *w, double v)
         put(w, &",null"[1 - k], 4 + k);
         return;
     }
-    char buf[1 + JW_NUMBER_MAX] = {','};
-    put(w, buf + 1 - k, k + jw_format_number(v, buf + 1));
+    /* Formatted in place: room for the longest, the rest given back. */
+    char *at = aerod_outbuf_extend(w->out, k + JW_NUMBER_MAX);
+    if (!at)
+        return;
+    *at = ',';
+    aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - jw_format_number(v, at + k));
 }
 
 void jw_number_or_null(jw *w, double v)
@@ -288,6 +292,31 @@ void jw_int(jw *w, long long v)
     if (k)
         *--p = ',';
     put(w, p, (size_t)(buf + sizeof buf - p));
+}
+
+/* Appends n bytes of s to buf (used of cap, the NUL kept room for). */
+static size_t append_cut(char *buf, size_t cap, size_t used, const char *s, size_t n)
+{
+    size_t room = cap - 1 - used;
+    n = n < room ? n : room;
+    memcpy(buf + used, s, n);
+    return used + n;
+}
+
+size_t jw_indexed(char *buf, size_t cap, const char *prefix, size_t index, const char *suffix)
+{
+    if (cap == 0)
+        return 0;
+    char digits[24];
+    char *p = digits + sizeof digits;
+    do
+        *--p = (char)('0' + index % 10);
+    while (index /= 10);
+    size_t n = append_cut(buf, cap, 0, prefix, strlen(prefix));
+    n = append_cut(buf, cap, n, p, (size_t)(digits + sizeof digits - p));
+    n = append_cut(buf, cap, n, suffix, strlen(suffix));
+    buf[n] = '\0';
+    return n;
 }
 
 void jw_bool(jw *w, bool v)
@@ -316,11 +345,9 @@ void jw_knumber(jw *w, const char *key, double v)
         jw_number(w, v);
         return;
     }
-    char num[JW_NUMBER_MAX];
-    size_t len = jw_format_number(v, num);
-    char *at = plain_quoted(w, comma(w), key, n, true, len);
+    char *at = plain_quoted(w, comma(w), key, n, true, JW_NUMBER_MAX);
     if (at)
-        memcpy(at, num, len);
+        aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - jw_format_number(v, at));
 }
 void jw_kint(jw *w, const char *key, long long v)
 {

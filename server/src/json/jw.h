@@ -34,6 +34,11 @@ size_t jw_format_number(double v, char *buf);
 /* A number, or null where the value is intentionally unknown (NaN). */
 void jw_number_or_null(jw *w, double v);
 void jw_int(jw *w, long long v);
+/* prefix, the decimal digits of index, then suffix, NUL-terminated and cut
+ * to cap bytes, as snprintf(buf, cap, "%s%zu%s", ...) writes them but
+ * without printf's cost (array indices of keys and names). Returns the
+ * length written. */
+size_t jw_indexed(char *buf, size_t cap, const char *prefix, size_t index, const char *suffix);
 void jw_bool(jw *w, bool v);
 void jw_null(jw *w);
 /* Key-value shorthands. */

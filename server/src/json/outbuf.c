@@ -64,6 +64,12 @@ char *aerod_outbuf_extend(aerod_outbuf *b, size_t n)
     return at;
 }
 
+void aerod_outbuf_shrink(aerod_outbuf *b, size_t n)
+{
+    b->len -= n;
+    b->data[b->len] = '\0';
+}
+
 bool aerod_outbuf_append(aerod_outbuf *b, const char *s, size_t n)
 {
     char *at = aerod_outbuf_extend(b, n);

@@ -23,6 +23,8 @@ bool aerod_outbuf_append(aerod_outbuf *b, const char *s, size_t n);
  * NULL with b->failed set (as aerod_outbuf_append would fail). The caller
  * writes all n bytes before the next call. */
 char *aerod_outbuf_extend(aerod_outbuf *b, size_t n);
+/* Gives back the last n bytes of the latest extend (n at most its size). */
+void aerod_outbuf_shrink(aerod_outbuf *b, size_t n);
 /* Allocates room for a document of about bytes bytes (at most the limit) at
  * once, so that a reply of known size is not copied while it grows; the
  * limit and the contents stay as they were. */
