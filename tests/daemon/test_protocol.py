@@ -114,11 +114,13 @@ def stream_until_reply(sock, piece, most):
 def test_chunked_far_over_limit_413(ctx):
     """A chunked body that never ends, with or without Expect: 100-continue,
     or announced as a chunk of 2^64 - 1 bytes: one 413 as soon as the body
-    crosses the limit, then an end of stream."""
+    crosses the limit, then an end of stream; with the CORS headers, so a
+    page of an allowed origin reads it."""
     for expect, first in ((False, b""), (True, b""), (False, b"ffffffffffffffff\r\n")):
         s = connect(ctx.shared().port)
         with s:
-            fields = [("Content-Type", "application/json"), ("Transfer-Encoding", "chunked")]
+            fields = [("Content-Type", "application/json"), ("Transfer-Encoding", "chunked"),
+                      ("Origin", ALLOWED)]
             s.sendall(head("POST", "/v1/analyze", fields + [("Expect", "100-continue")] * expect))
             if expect:
                 assert s.recv(4096).startswith(b"HTTP/1.1 100 ")
@@ -128,7 +130,10 @@ def test_chunked_far_over_limit_413(ctx):
         # The reply must come while the body is still being sent; what the
         # kernel's buffers hold on loopback (up to tcp_rmem's 32 MB) counts as sent.
         assert sent < 256 * MAX_BODY, "no 413 within %d bytes" % sent
-        ctx.check_error(only_reply(got, "/v1/analyze"), 413, "body_too_large", "")
+        reply = only_reply(got, "/v1/analyze")
+        ctx.check_error(reply, 413, "body_too_large", "")
+        assert reply.header("Access-Control-Allow-Origin") == ALLOWED, reply.headers
+        assert reply.header("Vary") == "Origin", reply.headers
     assert request(ctx.shared().port, "GET", "/healthz").status == 200
 
 

@@ -1,5 +1,6 @@
 #include "http/http_cors.h"
 
+#include <stdio.h>
 #include <string.h>
 
 /* The value of Access-Control-Allow-Origin for origin, or NULL. */
@@ -38,4 +39,19 @@ bool aerod_http_cors_headers(struct MHD_Response *r, const aerod_http_config *cf
            MHD_add_response_header(r, MHD_HTTP_HEADER_ACCESS_CONTROL_ALLOW_HEADERS,
                                    "Content-Type") == MHD_YES &&
            MHD_add_response_header(r, MHD_HTTP_HEADER_ACCESS_CONTROL_MAX_AGE, "600") == MHD_YES;
+}
+
+size_t aerod_http_cors_lines(char *buf, size_t cap, const aerod_http_config *cfg,
+                             const char *origin)
+{
+    if (cfg->cors_count == 0 || cap == 0)
+        return 0;
+    const char *allow = allowed(cfg, origin);
+    int n = allow ? snprintf(buf, cap, "Vary: Origin\r\nAccess-Control-Allow-Origin: %s\r\n", allow)
+                  : snprintf(buf, cap, "Vary: Origin\r\n");
+    if (n < 0 || (size_t)n >= cap) {
+        buf[0] = '\0';
+        return 0;
+    }
+    return (size_t)n;
 }

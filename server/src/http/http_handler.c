@@ -337,9 +337,13 @@ static enum MHD_Result begin(aerod_http_server *srv, struct MHD_Connection *c, c
  * it (MHD_queue_response refuses while one is arriving), so a chunked body
  * over the limit would be read to its end, however long, before its 413.
  * The 413 is written to the socket at once instead and the write side
- * shut: the client reads one complete reply and an end of stream. false:
- * the socket took less than all of it (then the connection is closed). */
-static bool answer_too_large_now(struct MHD_Connection *c, request *rq)
+ * shut: the client reads one complete reply and an end of stream. With the
+ * headers every reply has, CORS's included, so that a page reads the 413;
+ * when its document cannot be allocated, the fixed out_of_memory 503.
+ * false: the socket took less than all of it (then the connection is
+ * closed). */
+static bool answer_too_large_now(const aerod_http_server *srv, struct MHD_Connection *c,
+                                 request *rq)
 {
     const union MHD_ConnectionInfo *ci = MHD_get_connection_info(c,
                                                                  MHD_CONNECTION_INFO_CONNECTION_FD);
@@ -348,24 +352,30 @@ static bool answer_too_large_now(struct MHD_Connection *c, request *rq)
     aerod_outbuf doc;
     aerod_outbuf_init(&doc, SMALL_BODY_LIMIT);
     aerod_api_error(&doc, rq->reject.code, rq->reject.message, "");
-    char date[40], head[600];
+    bool oom = doc.failed;
+    const char *body = oom ? out_of_memory_body : doc.data;
+    size_t len = oom ? sizeof out_of_memory_body - 1 : doc.len;
+    char date[40], cors[400], head[1024];
     struct tm tm;
     time_t now = time(NULL);
     strftime(date, sizeof date, "%a, %d %b %Y %H:%M:%S GMT", gmtime_r(&now, &tm));
-    int n = doc.failed ? -1
-                       : snprintf(head, sizeof head,
-                                  "HTTP/1.1 413 Content Too Large\r\nDate: %s\r\n"
-                                  "Content-Type: application/json\r\nContent-Length: %zu\r\n"
-                                  "Connection: close\r\nX-Content-Type-Options: nosniff\r\n"
-                                  "Content-Security-Policy: %s\r\n\r\n",
-                                  date, doc.len, content_security_policy);
+    aerod_http_cors_lines(cors, sizeof cors, srv->cfg,
+                          MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Origin"));
+    int n = snprintf(head, sizeof head,
+                     "HTTP/1.1 %s\r\nDate: %s\r\n"
+                     "Content-Type: application/json\r\nContent-Length: %zu\r\n"
+                     "Connection: close\r\n%sX-Content-Type-Options: nosniff\r\n"
+                     "Content-Security-Policy: %s\r\n%s\r\n",
+                     oom ? "503 Service Unavailable" : "413 Content Too Large", date, len,
+                     oom ? "Retry-After: " RETRY_AFTER_SECONDS "\r\n" : "", content_security_policy,
+                     cors);
     bool sent = n > 0 && (size_t)n < sizeof head &&
                 send(ci->connect_fd, head, (size_t)n, MSG_NOSIGNAL) == n &&
-                send(ci->connect_fd, doc.data, doc.len, MSG_NOSIGNAL) == (ssize_t)doc.len;
+                send(ci->connect_fd, body, len, MSG_NOSIGNAL) == (ssize_t)len;
     if (sent) {
         shutdown(ci->connect_fd, SHUT_WR);
-        rq->status = MHD_HTTP_CONTENT_TOO_LARGE;
-        rq->bytes = doc.len;
+        rq->status = oom ? MHD_HTTP_SERVICE_UNAVAILABLE : MHD_HTTP_CONTENT_TOO_LARGE;
+        rq->bytes = len;
     }
     aerod_outbuf_free(&doc);
     return sent;
@@ -373,7 +383,8 @@ static bool answer_too_large_now(struct MHD_Connection *c, request *rq)
 
 /* false: close the connection (out of memory, a 413 that could not be
  * sent, or a body still coming well after its 413). */
-static bool take_body(struct MHD_Connection *c, request *rq, const char *data, size_t n)
+static bool take_body(const aerod_http_server *srv, struct MHD_Connection *c, request *rq,
+                      const char *data, size_t n)
 {
     size_t max = rq->max_body;
     rq->received = n > SIZE_MAX - rq->received ? SIZE_MAX : rq->received + n;
@@ -383,7 +394,7 @@ static bool take_body(struct MHD_Connection *c, request *rq, const char *data, s
             rq->body = NULL;
             rq->len = rq->cap = 0;
             aerod_http_reject_too_large(&rq->reject, max);
-            rq->answered = answer_too_large_now(c, rq);
+            rq->answered = answer_too_large_now(srv, c, rq);
         }
         /* What the client sends before it reads the 413 is read and
          * dropped, so closing does not reset the connection under it. */
@@ -655,7 +666,7 @@ enum MHD_Result aerod_http_on_request(void *cls, struct MHD_Connection *c, const
         return begin(srv, c, url, method, version, con_cls);
     request *rq = *con_cls;
     if (*upload_data_size > 0) {
-        bool ok = take_body(c, rq, upload_data, *upload_data_size);
+        bool ok = take_body(srv, c, rq, upload_data, *upload_data_size);
         *upload_data_size = 0;
         return ok ? MHD_YES : MHD_NO;
     }
