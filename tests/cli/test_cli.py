@@ -189,4 +189,52 @@ rc, out, _ = run("analyze", "-", "--format", "csv", stdin=b"{not json")
 check("csv of bad json is the JSON error", rc == 2
       and json.loads(out)["error"]["code"] == "invalid_json")
 
+# Out of memory is never bad input: a command reading 12 MB from standard
+# input, with RLIMIT_DATA lowered under it once it waits for that input
+# (as a sanitizer's shadow memory must be mapped first), cannot grow its
+# buffer past 8 MB: each command exits 1 with the reason on stderr, not 2. The same
+# input with the memory it needs is bad input (2).
+HEADROOM = 12 << 20
+
+
+def vm_data(pid):
+    with open("/proc/%d/status" % pid) as f:
+        return next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmData:"))
+
+
+def waits_for_input(pid):
+    with open("/proc/%d/wchan" % pid) as f:
+        return f.read().startswith("pipe_")
+
+
+def run_short_of_memory(cmd, limit_memory):
+    import resource
+    import time
+    p = subprocess.Popen([AEROD, cmd, "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 10
+    while not waits_for_input(p.pid) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    if limit_memory:
+        limit = vm_data(p.pid) + HEADROOM
+        resource.prlimit(p.pid, resource.RLIMIT_DATA, (limit, limit))
+    try:
+        p.stdin.write(b" " * 12_000_000)
+    except BrokenPipeError:
+        pass
+    try:
+        p.stdin.close()
+    except BrokenPipeError:
+        pass
+    err = p.stderr.read()
+    p.stdout.read()
+    return p.wait(timeout=30), err
+
+
+for cmd in ("analyze", "validate", "import", "check"):
+    rc, err = run_short_of_memory(cmd, True)
+    check(f"{cmd} out of memory exit 1", rc == 1 and b"out of memory" in err, (rc, err[-300:]))
+rc, err = run_short_of_memory("analyze", False)
+check("the same input with memory: exit 2", rc == 2, (rc, err[-300:]))
+
 finish()

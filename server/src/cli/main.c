@@ -291,7 +291,17 @@ static int render_main(int argc, char **argv)
     return rc;
 }
 
-int main(int argc, char **argv)
+/* An allocation that failed is never the input's fault, whatever the code
+ * that met it made of it (mem/alloc.h): bad input's 2 becomes 1. */
+static int not_blamed_on_input(int rc)
+{
+    if (rc != 2 || aerod_alloc_now().failures == 0)
+        return rc;
+    fputs("aerod: out of memory\n", stderr);
+    return 1;
+}
+
+static int run_command(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
@@ -332,3 +342,5 @@ int main(int argc, char **argv)
     usage(stderr);
     return 2;
 }
+
+int main(int argc, char **argv) { return not_blamed_on_input(run_command(argc, argv)); }
