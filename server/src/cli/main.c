@@ -292,10 +292,12 @@ static int render_main(int argc, char **argv)
 }
 
 /* An allocation that failed is never the input's fault, whatever the code
- * that met it made of it (mem/alloc.h): bad input's 2 becomes 1. */
+ * that met it made of it (mem/alloc.h), and a run that met one may have
+ * printed less than it should (a design's stages counted as none, say):
+ * its status is 1, whatever it would have been. */
 static int not_blamed_on_input(int rc)
 {
-    if (rc != 2 || aerod_alloc_now().failures == 0)
+    if (aerod_alloc_now().failures == 0)
         return rc;
     fputs("aerod: out of memory\n", stderr);
     return 1;
