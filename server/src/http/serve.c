@@ -6,6 +6,7 @@
 
 #include <arpa/inet.h>
 #include <errno.h>
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -101,6 +102,21 @@ static size_t drain(aerod_http_server *srv, const sigset_t *stop, size_t timeout
     return left;
 }
 
+/* A request takes about 200 kB of heap and gives it all back. Above glibc's
+ * default trim threshold (128 kB) of free memory at the top of a thread's
+ * heap, free() returns it to the kernel, so nearly every request shrank
+ * its worker's heap and the next grew it and faulted the pages in again
+ * (sysmalloc and page faults were the daemon's largest costs under load).
+ * A threshold of 1 MB keeps a request's worth per worker thread. */
+#define HEAP_KEPT_BYTES (1 << 20)
+
+static void keep_heap_between_requests(void)
+{
+#ifdef M_TRIM_THRESHOLD
+    mallopt(M_TRIM_THRESHOLD, HEAP_KEPT_BYTES);
+#endif
+}
+
 int aerod_serve_main(int argc, char **argv)
 {
     aerod_http_config cfg;
@@ -125,6 +141,7 @@ int aerod_serve_main(int argc, char **argv)
         return 1;
     }
     signal(SIGPIPE, SIG_IGN); /* a closed stderr pipe must not kill the daemon */
+    keep_heap_between_requests();
 
     aerod_http_guard guard;
     if (!aerod_http_guard_start(&guard, cfg.connection_limit, cfg.header_timeout,
