@@ -38,6 +38,19 @@ typedef enum { AERO_FIN_MODEL_ASPIRE, AERO_FIN_MODEL_GENERAL } aero_fin_model;
 #define AERO_ASPIRE_TAPER_TOLERANCE 0.05   /* absolute, on taper ratio */
 #define AERO_ASPIRE_TE_SWEEP_DEG 2.0       /* trailing edge within this of unswept */
 
+/* A look-up's place on one axis of one of the paper's tables, found once
+ * in the setup for a look-up made at every Mach number or angle: the
+ * interval [x[i], x[i+1]] holding the value and its fraction t there, and
+ * the clamp to the axis [lo, hi] (reported at every use, as the look-up
+ * itself reports it). ok is false for a NaN value: the look-up is NaN. */
+typedef struct {
+    bool ok;
+    size_t i;
+    double t;
+    bool clamped;
+    double input, lo, hi;
+} aero_table_pos;
+
 /* One fin set's Mach-independent quantities. */
 typedef struct {
     aero_fin_model model;
@@ -60,6 +73,11 @@ typedef struct {
     double xbt_mach1;         /* the subsonic X_B(T)/C_R table at Mach 1 */
     double cna_alpha_mach;    /* the general model's CN_alpha0 at the angle block's Mach */
     double cp_alpha0;         /* the fin CP table at that Mach and zero angle */
+    aero_table_pos kbt_d_cr;  /* d/C_R on the K_B(T) graphs */
+    aero_table_pos xbt_ratio; /* r/(s+r) on the subsonic X_B(T)/C_R table */
+    /* X_B(T)/C_R of tables B and C, and of table A at its first Mach: the
+     * same at every Mach between 1 and table A's */
+    double xbt_b, xbt_c, xbt_a_start;
 } aero_ext_fin;
 
 /* Vehicle-dependent, Mach-independent quantities; aero_extended_prepare()
@@ -72,6 +90,11 @@ typedef struct {
     double nose_barrowman_cp;     /* Barrowman's nose CP (metres), for other shapes */
     double nose_area_ratio;       /* (d_nose / d)^2 */
     double nose_cp_mach0;         /* the forebody CP table at Mach 0, calibres */
+    /* L_N/d on the forebody tables, and Mach 0 on the CP table's */
+    aero_table_pos fineness_cna, fineness_cp, cp_mach0;
+    /* On the fin CP tables: zero angle on the one for every Mach; the angle
+     * block's Mach and zero angle on the low-Mach one */
+    aero_table_pos fin_cp_alpha0, fin_cp_low_mach, fin_cp_low_alpha0;
     double c_pl, c_cl, c_pf, c_cf;/* planform coefficients, 3.18-3.31 */
     double crossflow_cp;          /* (L/2) C_CL, 3.28 */
     bool has_boattail;

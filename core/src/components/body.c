@@ -106,11 +106,13 @@ void aeroi_viscous_at_mach(const aero_extended_setup *s, double mach, aero_ext_c
     if (re > 0.0) {
         aeroi_check_range(AERO_D_REYNOLDS_RANGE, AERO_WARNING, "ESDU 89008", "Re_L", re, 1e5, 1e9,
                           c);
-        double lre = log10(re);
-        double dstar = aeroi_lookup2(&AEROI_T_DELTA_STAR, mach, AEROI_P_MACH, lre, "log10 Re_L",
-                                     c) *
-                       1e-3 * s->length;
-        double cf = aeroi_lookup2(&AEROI_T_CF, mach, AEROI_P_MACH, lre, "log10 Re_L", c) * 1e-3;
+        /* Both tables are on one grid (tables.c): located once. */
+        const aeroi_table2 *ds = &AEROI_T_DELTA_STAR, *cft = &AEROI_T_CF;
+        aero_table_pos pm = aeroi_locate(ds->x, ds->nx, mach);
+        aero_table_pos pr = aeroi_locate(ds->y, ds->ny, log10(re));
+        double dstar = aeroi_lookup2_at(ds, &pm, AEROI_P_MACH, &pr, "log10 Re_L", c) * 1e-3 *
+                       s->length;
+        double cf = aeroi_lookup2_at(cft, &pm, AEROI_P_MACH, &pr, "log10 Re_L", c) * 1e-3;
         cna_disp = 8.0 * dstar / s->d;
         cna_fric = 4.0 * cf * s->length / s->d;
     }

@@ -59,8 +59,8 @@ void aeroi_fins_prepare(const aero_vehicle *v, const aero_geometry *g, aero_exte
 double aeroi_fin_raw_cna(const aero_extended_setup *s, size_t i, double mach,
                          const aeroi_lookup_ctx *c);
 /* Fin CP, metres from the nose tip, at angle alpha_deg (>= 0); at an angle
- * only at the angle block's Mach, s->alpha_mach (its zero-angle CP is the
- * setup's). */
+ * mach must be the angle block's, s->alpha_mach (its zero-angle CP and
+ * its place on the table are the setup's). */
 double aeroi_fin_cp(const aero_extended_setup *s, size_t i, double mach, double alpha_deg,
                     const aeroi_lookup_ctx *c);
 /* The fins' own lift (3.35 re-referenced) from the raw slope. */
@@ -108,6 +108,9 @@ double aeroi_cf(double re, double re_tr, double relative_roughness, double mach)
 double aeroi_k_tb(double r_over_sr, const aeroi_lookup_ctx *c);
 double aeroi_k_bt(const aero_extended_setup *s, size_t i, double mach, double raw_cna,
                   const aeroi_lookup_ctx *c);
+/* The carry-over's look-ups that take no Mach, into f (its radius, chord,
+ * afterbody and r/(s+r) set). */
+void aeroi_carry_over_prepare(aero_ext_fin *f);
 double aeroi_carry_over_cp(const aero_extended_setup *s, size_t i, double mach,
                            const aeroi_lookup_ctx *c);
 

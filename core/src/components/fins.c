@@ -170,7 +170,7 @@ static void fin_prepare(const aero_vehicle *v, const aero_geometry *g, aero_exte
                         : 0.0;
     /* What the angle block and the carry-over's CP take at one Mach each:
      * computed once, their clamps reported where they are used. */
-    e->xbt_mach1 = aeroi_lookup2_value(&AEROI_T_XBT_SUBSONIC, 1.0, e->r_over_sr);
+    aeroi_carry_over_prepare(e);
     e->cna_alpha_mach = aeroi_general_fin_cna(e, s->alpha_mach);
     e->cp_alpha0 = aeroi_lookup2_value(&AEROI_T_FIN_CP_LOW_MACH, s->alpha_mach, 0.0);
     fin_notes(f, fg, e, i, notes);
@@ -179,6 +179,10 @@ static void fin_prepare(const aero_vehicle *v, const aero_geometry *g, aero_exte
 void aeroi_fins_prepare(const aero_vehicle *v, const aero_geometry *g, aero_extended_setup *s,
                         aero_diags *notes)
 {
+    const aeroi_table2 *all = &AEROI_T_FIN_CP, *low = &AEROI_T_FIN_CP_LOW_MACH;
+    s->fin_cp_alpha0 = aeroi_locate(all->y, all->ny, 0.0);
+    s->fin_cp_low_mach = aeroi_locate(low->x, low->nx, s->alpha_mach);
+    s->fin_cp_low_alpha0 = aeroi_locate(low->y, low->ny, 0.0);
     s->n_fin_sets = v->n_fin_sets;
     for (size_t i = 0; i < v->n_fin_sets; ++i)
         fin_prepare(v, g, s, i, notes);
@@ -278,21 +282,24 @@ double aeroi_fin_raw_cna(const aero_extended_setup *s, size_t i, double mach,
 double aeroi_fin_cp(const aero_extended_setup *s, size_t i, double mach, double alpha_deg,
                     const aeroi_lookup_ctx *c)
 {
+    const aeroi_table2 *all = &AEROI_T_FIN_CP, *low = &AEROI_T_FIN_CP_LOW_MACH;
     double frac;
     if (alpha_deg > 0.0) {
         /* At angle (low subsonic): the table of the Aspire fin; other fins
-         * take its CP shift with angle on top of their own zero-angle CP. */
-        double at = aeroi_lookup2(&AEROI_T_FIN_CP_LOW_MACH, mach, AEROI_P_MACH, alpha_deg,
-                                  AEROI_P_ALPHA, c);
+         * take its CP shift with angle on top of their own zero-angle CP.
+         * The Mach is the angle block's, located in the setup. */
+        aero_table_pos pa = aeroi_locate(low->y, low->ny, alpha_deg);
+        double at = aeroi_lookup2_at(low, &s->fin_cp_low_mach, AEROI_P_MACH, &pa, AEROI_P_ALPHA, c);
         if (s->fins[i].model == AERO_FIN_MODEL_ASPIRE) {
             frac = at;
         } else {
-            aeroi_lookup2_notes(&AEROI_T_FIN_CP_LOW_MACH, mach, AEROI_P_MACH, 0.0, AEROI_P_ALPHA,
-                                c);
+            aeroi_lookup2_at_notes(low, &s->fin_cp_low_mach, AEROI_P_MACH, &s->fin_cp_low_alpha0,
+                                   AEROI_P_ALPHA, c);
             frac = s->fins[i].cp_sub + (at - s->fins[i].cp_alpha0);
         }
     } else if (s->fins[i].model == AERO_FIN_MODEL_ASPIRE) {
-        frac = aeroi_lookup2(&AEROI_T_FIN_CP, mach, AEROI_P_MACH, 0.0, AEROI_P_ALPHA, c);
+        aero_table_pos pm = aeroi_locate(all->x, all->nx, mach);
+        frac = aeroi_lookup2_at(all, &pm, AEROI_P_MACH, &s->fin_cp_alpha0, AEROI_P_ALPHA, c);
     } else {
         frac = aeroi_general_fin_cp(mach, s->fins[i].cp_sub, s->fins[i].cp_centroid);
     }

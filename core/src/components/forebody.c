@@ -32,6 +32,10 @@ void aeroi_forebody_prepare(const aero_vehicle *v, const aero_geometry *g, aero_
     s->nose_barrowman_cp = aeroi_nose_barrowman(n, g).cp;
     s->nose_area_ratio = (n->diameter / s->d) * (n->diameter / s->d);
     s->nose_cp_mach0 = aeroi_lookup2_value(&AEROI_T_FOREBODY_CP, 0.0, s->nose_fineness);
+    const aeroi_table2 *na = &AEROI_T_FOREBODY_CNA, *cp = &AEROI_T_FOREBODY_CP;
+    s->fineness_cna = aeroi_locate(na->y, na->ny, s->nose_fineness);
+    s->fineness_cp = aeroi_locate(cp->y, cp->ny, s->nose_fineness);
+    s->cp_mach0 = aeroi_locate(cp->x, cp->nx, 0.0);
 }
 
 /* Section 8's fineness ranges of the body sheets. */
@@ -49,15 +53,18 @@ void aeroi_forebody_applicability(const aero_extended_setup *s, aero_diags *note
 aero_ext_component aeroi_forebody_at_mach(const aero_extended_setup *s, double mach,
                                           aeroi_lookup_ctx *c)
 {
-    double f = s->nose_fineness;
+    const aeroi_table2 *na = &AEROI_T_FOREBODY_CNA, *cpt = &AEROI_T_FOREBODY_CP;
     c->part = AERO_PART_NOSE;
     c->field = AERO_FIELD_LENGTH;
-    double cna = aeroi_lookup2(&AEROI_T_FOREBODY_CNA, mach, AEROI_P_MACH, f, "L_N/d", c) *
+    /* the fineness is located once, in the setup */
+    aero_table_pos m_cna = aeroi_locate(na->x, na->nx, mach);
+    aero_table_pos m_cp = aeroi_locate(cpt->x, cpt->nx, mach);
+    double cna = aeroi_lookup2_at(na, &m_cna, AEROI_P_MACH, &s->fineness_cna, "L_N/d", c) *
                  s->nose_area_ratio;
-    double cp_cal = aeroi_lookup2(&AEROI_T_FOREBODY_CP, mach, AEROI_P_MACH, f, "L_N/d", c);
+    double cp_cal = aeroi_lookup2_at(cpt, &m_cp, AEROI_P_MACH, &s->fineness_cp, "L_N/d", c);
     double cp = cp_cal * s->nose_diameter;
     if (!s->nose_tangent_ogive) {
-        aeroi_lookup2_notes(&AEROI_T_FOREBODY_CP, 0.0, AEROI_P_MACH, f, "L_N/d", c);
+        aeroi_lookup2_at_notes(cpt, &s->cp_mach0, AEROI_P_MACH, &s->fineness_cp, "L_N/d", c);
         cp = s->nose_barrowman_cp * cp_cal / s->nose_cp_mach0;
     }
     return aeroi_ext_term(AERO_EXT_FOREBODY, 0, cna, cp, AEROI_TOL_89008_CNA,

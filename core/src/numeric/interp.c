@@ -74,12 +74,36 @@ aero_status aeroi_interp2(const aeroi_table2 *t, double x, double y, double *out
 {
     if (out == NULL || !table2_ok(t, x, y, clamp_x, clamp_y))
         return AERO_E_ARG;
-    double fx, fy;
-    size_t i = locate(t->x, t->nx, clamp_to(t->x, t->nx, x, clamp_x), &fx);
-    size_t j = locate(t->y, t->ny, clamp_to(t->y, t->ny, y, clamp_y), &fy);
-    const double *row0 = t->z + i * t->ny, *row1 = row0 + t->ny;
-    double lower = lerp(row0[j], row1[j], fx);        /* at y[j] */
-    double upper = lerp(row0[j + 1], row1[j + 1], fx);  /* at y[j + 1] */
-    *out = lerp(lower, upper, fy);
+    aero_table_pos px = aeroi_locate(t->x, t->nx, x), py = aeroi_locate(t->y, t->ny, y);
+    *clamp_x = (aeroi_clamp){px.clamped, px.input, px.lo, px.hi};
+    *clamp_y = (aeroi_clamp){py.clamped, py.input, py.lo, py.hi};
+    *out = aeroi_interp2_at(t, &px, &py);
     return AERO_OK;
+}
+
+aero_table_pos aeroi_locate(const double *x, size_t n, double v)
+{
+    aero_table_pos p = {.ok = false, .t = (double)NAN};
+    if (!axis_ok(x, n, v))
+        return p;
+    aeroi_clamp c;
+    double in = clamp_to(x, n, v, &c);
+    p.ok = true;
+    p.i = locate(x, n, in, &p.t);
+    p.clamped = c.clamped;
+    p.input = c.input;
+    p.lo = c.lo;
+    p.hi = c.hi;
+    return p;
+}
+
+double aeroi_interp2_at(const aeroi_table2 *t, const aero_table_pos *x, const aero_table_pos *y)
+{
+    if (!x->ok || !y->ok)
+        return (double)NAN;
+    size_t j = y->i;
+    const double *row0 = t->z + x->i * t->ny, *row1 = row0 + t->ny;
+    double lower = lerp(row0[j], row1[j], x->t);          /* at y[j] */
+    double upper = lerp(row0[j + 1], row1[j + 1], x->t);  /* at y[j + 1] */
+    return lerp(lower, upper, y->t);
 }

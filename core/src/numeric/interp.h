@@ -6,6 +6,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "aero/extended.h"   /* aero_table_pos: the setup holds positions */
 #include "aero/status.h"
 
 /* y(x) at n strictly increasing breakpoints. */
@@ -47,5 +48,15 @@ aero_status aeroi_interp2(const aeroi_table2 *t, double x, double y, double *out
  * Errors as aeroi_interp2. */
 aero_status aeroi_clamps2(const aeroi_table2 *t, double x, double y, aeroi_clamp *clamp_x,
                           aeroi_clamp *clamp_y);
+
+/* v located on the axis x[0..n-1] (clamped into it, the clamp reported in
+ * the position): what aeroi_interp2 finds on each axis. A NaN v or a short
+ * axis gives a position that is not ok. */
+aero_table_pos aeroi_locate(const double *x, size_t n, double v);
+
+/* The bilinear value of t at positions located on its axes (aeroi_locate
+ * on t->x and t->y, or on equal axes): bit for bit aeroi_interp2's. NaN
+ * when a position is not ok. */
+double aeroi_interp2_at(const aeroi_table2 *t, const aero_table_pos *x, const aero_table_pos *y);
 
 #endif

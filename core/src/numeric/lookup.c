@@ -60,6 +60,30 @@ void aeroi_lookup2_notes(const aeroi_table2 *t, double x, const char *param_x, d
     clamp_note(t->source, param_y, &cy, c);
 }
 
+/* A position's clamp, noted as clamp_note notes a clamp report. */
+static void pos_note(const char *source, const char *param, const aero_table_pos *p,
+                     const aeroi_lookup_ctx *c)
+{
+    if (p->clamped)
+        aeroi_note_at(AERO_D_TABLE_CLAMPED, AERO_WARNING, source, param, p->input, p->lo, p->hi, c);
+}
+
+void aeroi_lookup2_at_notes(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                            const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c)
+{
+    if (!x->ok || !y->ok)
+        return;
+    pos_note(t->source, param_x, x, c);
+    pos_note(t->source, param_y, y, c);
+}
+
+double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                        const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c)
+{
+    aeroi_lookup2_at_notes(t, x, param_x, y, param_y, c);
+    return aeroi_interp2_at(t, x, y);
+}
+
 void aeroi_check_range(aero_code code, aero_severity sev, const char *source, const char *param,
                        double value, double lo, double hi, const aeroi_lookup_ctx *c)
 {

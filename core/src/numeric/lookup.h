@@ -34,6 +34,15 @@ double aeroi_lookup2_value(const aeroi_table2 *t, double x, double y);
 void aeroi_lookup2_notes(const aeroi_table2 *t, double x, const char *param_x, double y,
                          const char *param_y, const aeroi_lookup_ctx *c);
 
+/* The look-up at positions located once on t's axes (aeroi_locate), for a
+ * look-up repeated with one or both axes fixed: aeroi_lookup2's value and
+ * notes. aeroi_lookup2_at_notes() adds the notes alone. */
+double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                        const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c);
+void aeroi_lookup2_at_notes(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                            const aero_table_pos *y, const char *param_y,
+                            const aeroi_lookup_ctx *c);
+
 /* Adds a note about value and its range [lo, hi] at c's place. */
 void aeroi_note_at(aero_code code, aero_severity sev, const char *source, const char *param,
                    double value, double lo, double hi, const aeroi_lookup_ctx *c);
