@@ -3,6 +3,7 @@
 #include "aero/case.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "aero/constants.h"
@@ -464,8 +465,10 @@ aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags
         return AERO_E_ARG;
     if (validate(c, diags))
         return AERO_E_INVALID;
-    memset(out, 0, sizeof *out);
+    /* The case is copied whole; only what is derived from it is cleared
+     * (zeroing all of it first cost as much as the copy). */
     out->c = *c;
+    memset(&out->geometry, 0, sizeof *out - offsetof(aero_prepared, geometry));
     derive_outlines(&out->c.vehicle);
     default_sweeps(out);
     drag_input(out);
