@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "model/model.h"
+
 static const char *const NAMES[AERO_D_COUNT] = {
     [AERO_D_NOT_FINITE] = "not_finite",
     [AERO_D_NOT_POSITIVE] = "not_positive",
@@ -127,26 +129,45 @@ static double excess(double v, double lo, double hi)
     return v < lo ? lo - v : v > hi ? v - hi : 0.0;
 }
 
-/* The earlier diagnostic d repeats, or NULL. Validation diagnostics are
- * each their own: every broken rule is reported. */
-static aero_diag *repeated(aero_diags *sink, const aero_diag *d)
+/* The earlier diagnostic with d's code, place, source and parameter, or
+ * NULL. Validation diagnostics are each their own: every broken rule is
+ * reported. */
+static aero_diag *repeated(aero_diags *sink, aero_code code, aero_path at, const char *source,
+                           const char *parameter)
 {
-    if (aero_code_kind_of(d->code) == AERO_KIND_VALIDATION)
+    if (aero_code_kind_of(code) == AERO_KIND_VALIDATION)
         return NULL;
     for (size_t i = 0; i < sink->n; ++i) {
         aero_diag *o = &sink->items[i];
-        if (o->code == d->code && o->at.part == d->at.part && o->at.index == d->at.index &&
-            same_text(o->source, d->source) && same_text(o->parameter, d->parameter))
+        if (o->code == code && o->at.part == at.part && o->at.index == at.index &&
+            same_text(o->source, source) && same_text(o->parameter, parameter))
             return o;
     }
     return NULL;
+}
+
+/* A repeat keeps the value farthest outside its range, and counts. */
+static void merge(aero_diag *o, double value, double lo, double hi)
+{
+    if (excess(value, lo, hi) > excess(o->value, o->lo, o->hi))
+        o->value = value;
+    o->count++;
+}
+
+bool aeroi_diag_merge(aero_diags *sink, aero_code code, aero_path at, const char *source,
+                      const char *parameter, double value, double lo, double hi)
+{
+    aero_diag *o = sink ? repeated(sink, code, at, source, parameter) : NULL;
+    if (o)
+        merge(o, value, lo, hi);
+    return o != NULL;
 }
 
 void aero_diag_add(aero_diags *sink, const aero_diag *d)
 {
     if (!sink || !d)
         return;   /* a caller that wants no diagnostics passes no sink */
-    aero_diag *o = repeated(sink, d);
+    aero_diag *o = repeated(sink, d->code, d->at, d->source, d->parameter);
     if (o) {
         if (d->verdict && !o->verdict) {
             /* a stability rule taking up a method's note as a reason */
@@ -155,9 +176,7 @@ void aero_diag_add(aero_diags *sink, const aero_diag *d)
                 o->severity = d->severity;
             return;
         }
-        if (excess(d->value, d->lo, d->hi) > excess(o->value, o->lo, o->hi))
-            o->value = d->value;
-        o->count++;
+        merge(o, d->value, d->lo, d->hi);
         return;
     }
     if (sink->n >= sink->cap) {

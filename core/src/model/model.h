@@ -20,6 +20,13 @@ double aeroi_nose_slope(const aero_nose *nose, double x);
  * end (aero_body_component_radius with the derivative). */
 void aeroi_body_component_profile(const aero_body *b, double x, double *r, double *slope);
 
+/* Merges a repeat of a method's note (code, place, source and parameter as
+ * aero_diag_add matches them) into sink without building the diagnostic:
+ * false when it is not a repeat (or sink is NULL), for a note raised at
+ * every Mach number. */
+bool aeroi_diag_merge(aero_diags *sink, aero_code code, aero_path at, const char *source,
+                      const char *parameter, double value, double lo, double hi);
+
 /* Relative tolerance on matching diameters and on positions along the
  * body: inputs converted from inches or millimetres are not exact. */
 #define AEROI_MATCH_TOL 1e-6

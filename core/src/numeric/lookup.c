@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "model/model.h"
+
 const char AEROI_P_MACH[] = "Mach";
 const char AEROI_P_ALPHA[] = "alpha_deg";
 
@@ -109,6 +111,9 @@ static aero_diag note(aero_code code, aero_severity sev, aero_part part, size_t 
 void aeroi_note_at(aero_code code, aero_severity sev, const char *source, const char *param,
                    double value, double lo, double hi, const aeroi_lookup_ctx *c)
 {
+    aero_path at = {.part = c->part, .index = c->index, .field = c->field};
+    if (!c->diags || aeroi_diag_merge(c->diags, code, at, source, param, value, lo, hi))
+        return;   /* no sink, or a repeat: nothing to build */
     aero_diag d = note(code, sev, c->part, c->index, c->field, source, param, value, lo, hi);
     d.has_mach = c->mach >= 0.0;
     d.mach = c->mach;
