@@ -6,6 +6,7 @@
 
 #include "aero/constants.h"
 #include "components/components.h"
+#include "methods/extended_cp.h"
 
 aero_status aero_extended_prepare(const aero_prepared *p, aero_extended_setup *s, aero_diags *notes)
 {
@@ -32,20 +33,41 @@ aero_status aero_extended_prepare(const aero_prepared *p, aero_extended_setup *s
     return AERO_OK;
 }
 
-/* Totals of equ. 4.8, with the viscous terms as 5.7 unless inviscid. */
-static void totals(const aero_extended_point *p, bool inviscid, double *cn, double *cp)
+/* The sums of equ. 4.8: with the viscous terms as 5.7, and without them
+ * (inviscid). Each sum adds its terms in the components' order. */
+typedef struct {
+    double sum, mom, sum_i, mom_i;
+} sums;
+
+static void add_term(sums *t, const aero_ext_component *c)
 {
-    double sum = 0.0, mom = 0.0;
-    for (size_t i = 0; i < p->n; ++i) {
-        const aero_ext_component *c = &p->c[i];
-        if (inviscid &&
-            (c->kind == AERO_EXT_VISCOUS_DISPLACEMENT || c->kind == AERO_EXT_VISCOUS_FRICTION))
-            continue;
-        sum += c->cn_alpha;
-        mom += c->cn_alpha * c->cp;
+    t->sum += c->cn_alpha;
+    t->mom += c->cn_alpha * c->cp;
+    if (c->kind != AERO_EXT_VISCOUS_DISPLACEMENT && c->kind != AERO_EXT_VISCOUS_FRICTION) {
+        t->sum_i += c->cn_alpha;
+        t->mom_i += c->cn_alpha * c->cp;
     }
-    *cn = sum;
-    *cp = mom / sum;
+}
+
+/* Both totals in one pass. */
+static void totals(aero_extended_point *p)
+{
+    sums t = {0.0, 0.0, 0.0, 0.0};
+    for (size_t i = 0; i < p->n; ++i)
+        add_term(&t, &p->c[i]);
+    p->cn_alpha = t.sum;
+    p->cp = t.mom / t.sum;
+    p->cn_alpha_inviscid = t.sum_i;
+    p->cp_inviscid = t.mom_i / t.sum_i;
+}
+
+/* A point's CP from its sums, as aero_extended_at_mach gives it or fails. */
+static aero_status cp_of(const sums *t, double *cp)
+{
+    if (!(t->sum > 0.0) || !(t->sum_i > 0.0))
+        return AERO_E_DEGENERATE;
+    *cp = t->mom / t->sum;
+    return AERO_OK;
 }
 
 /* Worst-case bands of the totals: the CN_alpha band is the sum of the
@@ -68,9 +90,10 @@ static void total_tolerances(aero_extended_point *p)
     p->cp_tolerance = dcp;
 }
 
-/* Fin set i's own lift and its carry-over onto the body (3.36, 3.38). */
-static size_t fin_terms(const aero_extended_setup *s, size_t i, double mach,
-                        aero_extended_point *out, size_t n, aeroi_lookup_ctx *c)
+/* Fin set i's own lift and its carry-over onto the body (3.36, 3.38) into
+ * k[0] and k[1], with K_B(T). */
+static void fin_terms(const aero_extended_setup *s, size_t i, double mach, aero_ext_component k[2],
+                      double *k_bt, aeroi_lookup_ctx *c)
 {
     const aero_ext_fin *f = &s->fins[i];
     c->part = AERO_PART_FIN_SET;
@@ -79,13 +102,31 @@ static size_t fin_terms(const aero_extended_setup *s, size_t i, double mach,
     double raw = aeroi_fin_raw_cna(s, i, mach, c);
     double fins = aeroi_fin_lift(f, raw);
     double kbt = aeroi_k_bt(s, i, mach, raw, c);
-    out->k_bt[i] = kbt;
+    *k_bt = kbt;
     double cp_tol = (mach < 1.0 ? AEROI_TOL_FIN_CP_SUB : AEROI_TOL_FIN_CP_SUP) * f->root_chord;
-    out->c[n++] = aeroi_ext_term(AERO_EXT_FIN_SET, i, f->k_tb * fins,
-                                 aeroi_fin_cp(s, i, mach, 0.0, c), AEROI_TOL_FIN_CNA, cp_tol);
-    out->c[n++] = aeroi_ext_term(AERO_EXT_CARRY_OVER, i, kbt * fins,
-                                 aeroi_carry_over_cp(s, i, mach, c), (double)NAN, (double)NAN);
-    return n;
+    k[0] = aeroi_ext_term(AERO_EXT_FIN_SET, i, f->k_tb * fins, aeroi_fin_cp(s, i, mach, 0.0, c),
+                          AEROI_TOL_FIN_CNA, cp_tol);
+    k[1] = aeroi_ext_term(AERO_EXT_CARRY_OVER, i, kbt * fins, aeroi_carry_over_cp(s, i, mach, c),
+                          (double)NAN, (double)NAN);
+}
+
+/* Every component's term at the Mach into out (c's place and notes). */
+static void components(const aero_extended_setup *s, double mach, aero_extended_point *out,
+                       aeroi_lookup_ctx *c)
+{
+    size_t n = 0;
+    out->mach = mach;
+    out->c[n++] = aeroi_forebody_at_mach(s, mach, c);
+    out->c[n++] = aeroi_crossflow_at_mach(s, mach, c);
+    aeroi_viscous_at_mach(s, mach, &out->c[n], &out->reynolds, c);
+    n += 2;
+    for (size_t i = 0; i < s->n_fin_sets; ++i, n += 2)
+        fin_terms(s, i, mach, &out->c[n], &out->k_bt[i], c);
+    if (s->has_boattail)
+        out->c[n++] = aeroi_boattail_at_mach(s, mach);
+    for (size_t i = 0; i < s->n_transitions; ++i)
+        out->c[n++] = aeroi_transition_at_mach(s, i);
+    out->n = n;
 }
 
 /* The Mach ranges of the sheets (section 8) and the transonic caveats. */
@@ -120,23 +161,10 @@ aero_status aero_extended_at_mach(const aero_extended_setup *s, const aero_prepa
     if (!s || !p || !out || !(mach >= 0.0 && mach <= AERO_LIMIT_MACH))
         return AERO_E_ARG;
     aeroi_lookup_ctx c = {notes, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE, mach, false, 0.0};
-    size_t n = 0;
-    out->mach = mach;
-    out->c[n++] = aeroi_forebody_at_mach(s, mach, &c);
-    out->c[n++] = aeroi_crossflow_at_mach(s, mach, &c);
-    aeroi_viscous_at_mach(s, mach, &out->c[n], &out->reynolds, &c);
-    n += 2;
-    for (size_t i = 0; i < s->n_fin_sets; ++i)
-        n = fin_terms(s, i, mach, out, n, &c);
-    if (s->has_boattail)
-        out->c[n++] = aeroi_boattail_at_mach(s, mach);
-    for (size_t i = 0; i < s->n_transitions; ++i)
-        out->c[n++] = aeroi_transition_at_mach(s, i);
-    out->n = n;
+    components(s, mach, out, &c);
     mach_notes(s, mach, &c);
 
-    totals(out, false, &out->cn_alpha, &out->cp);
-    totals(out, true, &out->cn_alpha_inviscid, &out->cp_inviscid);
+    totals(out);
     if (!(out->cn_alpha > 0.0) || !(out->cn_alpha_inviscid > 0.0))
         return AERO_E_DEGENERATE;
     total_tolerances(out);
@@ -145,6 +173,38 @@ aero_status aero_extended_at_mach(const aero_extended_setup *s, const aero_prepa
     out->margin_burnout = margin_at(out->cp, m->has_cg_burnout, m->cg_burnout, s);
     out->margin_inviscid = margin_at(out->cp_inviscid, m->has_cg, m->cg, s);
     return AERO_OK;
+}
+
+aero_status aeroi_extended_cp(const aero_extended_setup *s, double mach,
+                              aero_extended_point *scratch, double *cp)
+{
+    aeroi_lookup_ctx c = {NULL, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE, mach, false, 0.0};
+    components(s, mach, scratch, &c);
+    sums t = {0.0, 0.0, 0.0, 0.0};
+    for (size_t i = 0; i < scratch->n; ++i)
+        add_term(&t, &scratch->c[i]);
+    return cp_of(&t, cp);
+}
+
+aero_status aeroi_extended_cp_fins(const aero_extended_setup *s, const aero_extended_point *base,
+                                   double *cp)
+{
+    aeroi_lookup_ctx c = {NULL, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE, base->mach, false, 0.0};
+    sums t = {0.0, 0.0, 0.0, 0.0};
+    aero_ext_component fin[2];
+    double k_bt;
+    for (size_t i = 0; i < base->n; ++i) {
+        const aero_ext_component *k = &base->c[i];
+        /* a fin set's term comes first, its carry-over's next */
+        if (k->kind == AERO_EXT_FIN_SET) {
+            fin_terms(s, k->index, base->mach, fin, &k_bt, &c);
+            k = &fin[0];
+        } else if (k->kind == AERO_EXT_CARRY_OVER) {
+            k = &fin[1];
+        }
+        add_term(&t, k);
+    }
+    return cp_of(&t, cp);
 }
 
 /* One component's normal force at the angle, from its zero-angle term k
