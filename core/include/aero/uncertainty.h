@@ -110,13 +110,20 @@ typedef struct {
     double threshold;             /* calibres the worst case should keep */
 } aero_uncertainty_input;
 
-/* Room for the perturbed analyses: caller-owned, about 33 kB. */
+/* Room for the perturbed analyses: caller-owned, about 55 kB. A case whose
+ * fins alone are perturbed (span, root chord, position, thickness) is the
+ * nominal one prepared again where the fins enter: fin_p, a copy of the
+ * nominal prepared case with its fin sets changed, and fin_s, its setup,
+ * whose body terms are the nominal point's; the nose length's cases are
+ * prepared whole in c, p and s. */
 typedef struct {
     aero_case c;
     aero_prepared p;
     aero_extended_setup s;
     aero_extended_point point;
     aero_barrowman_result barrowman;
+    aero_prepared fin_p;
+    aero_extended_setup fin_s;
 } aero_uncertainty_work;
 
 /* The linear propagation: points[] has room for n_mach points, plus one

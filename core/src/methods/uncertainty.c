@@ -8,7 +8,10 @@
 #include <string.h>
 
 #include "aero/constants.h"
+#include "components/components.h"
 #include "data/method_error.h"
+#include "methods/extended_cp.h"
+#include "model/model.h"
 
 const char *aero_unc_source_name(aero_unc_source s)
 {
@@ -218,9 +221,72 @@ static aero_status work_cp(const aero_uncertainty_input *in, aero_uncertainty_wo
         *cp = w->barrowman.cp;
         return AERO_OK;
     }
-    aero_status st = aero_extended_at_mach(&w->s, &w->p, ext_point(in, k)->mach, &w->point, NULL);
-    *cp = w->point.cp;
+    return aeroi_extended_cp(&w->s, ext_point(in, k)->mach, &w->point, cp);
+}
+
+/* Whether input i changes only the fin sets: then the body's preparation
+ * and terms are the nominal ones. */
+static bool fins_only(aero_unc_input i)
+{
+    return i == AERO_UNC_FIN_SPAN || i == AERO_UNC_ROOT_CHORD || i == AERO_UNC_FIN_POSITION ||
+           i == AERO_UNC_FIN_THICKNESS;
+}
+
+/* Thickness changes the CP only through a wedge's supersonic term: without
+ * a wedge its perturbed cases have the nominal CP, bit for bit. */
+static bool moves_cp(const aero_vehicle *v, aero_unc_input i)
+{
+    if (i != AERO_UNC_FIN_THICKNESS)
+        return true;
+    for (size_t j = 0; j < v->n_fin_sets; ++j)
+        if (v->fin_sets[j].cross_section == AERO_FIN_WEDGE && v->fin_sets[j].has_thickness)
+            return true;
+    return false;
+}
+
+/* The nominal case as the fin perturbations start from: prepared (a copy)
+ * with its extended setup. */
+static aero_status prepare_fin_base(const aero_uncertainty_input *in, aero_uncertainty_work *w)
+{
+    aeroi_prepared_copy(&w->fin_p, in->prepared);
+    return in->n_mach > 0 ? aero_extended_prepare(&w->fin_p, &w->fin_s, NULL) : AERO_OK;
+}
+
+/* The nominal case with its fin sets perturbed by h for input i, prepared
+ * again where the fins enter (geometry, Barrowman, the fins' setup):
+ * AERO_E_INVALID when it breaks a rule. */
+static aero_status prepare_fins(const aero_uncertainty_input *in, aero_uncertainty_work *w,
+                                aero_unc_input i, double h, bool cp_moves)
+{
+    const aero_vehicle *v0 = &in->prepared->c.vehicle;
+    aero_vehicle *v = &w->fin_p.c.vehicle;
+    for (size_t j = 0; j < v0->n_fin_sets; ++j)
+        v->fin_sets[j] = v0->fin_sets[j];
+    perturb(&w->fin_p.c, i, h);
+    if (aeroi_case_reprepare_fins(&w->fin_p) != AERO_OK)
+        return AERO_E_INVALID;
+    if (!cp_moves)
+        return AERO_OK;
+    aero_status st = in->barrowman ? aero_barrowman(&w->fin_p, &w->barrowman) : AERO_OK;
+    if (st == AERO_OK && in->n_mach > 0)
+        aeroi_fins_prepare(v, &w->fin_p.geometry, &w->fin_s, NULL);
     return st;
+}
+
+/* The CP at point k of the fin-perturbed case: Barrowman's, or the
+ * extended method's with the nominal point's body terms. */
+static aero_status fin_cp(const aero_uncertainty_input *in, aero_uncertainty_work *w, size_t k,
+                          bool cp_moves, double *cp)
+{
+    if (!cp_moves) {
+        *cp = is_barrowman(in, k) ? in->barrowman->cp : ext_point(in, k)->cp;
+        return AERO_OK;
+    }
+    if (is_barrowman(in, k)) {
+        *cp = w->barrowman.cp;
+        return AERO_OK;
+    }
+    return aeroi_extended_cp_fins(&w->fin_s, ext_point(in, k), cp);
 }
 
 /* Prepares the case perturbed by h for input i: AERO_E_INVALID when it
@@ -228,9 +294,20 @@ static aero_status work_cp(const aero_uncertainty_input *in, aero_uncertainty_wo
 static aero_status prepare_perturbed(const aero_uncertainty_input *in, aero_uncertainty_work *w,
                                      aero_unc_input i, double h)
 {
+    if (fins_only(i))
+        return prepare_fins(in, w, i, h, moves_cp(&in->prepared->c.vehicle, i));
     w->c = in->prepared->c;
     perturb(&w->c, i, h);
     return prepare_work(in, w);
+}
+
+/* The CP at point k of the case prepare_perturbed prepared for input i. */
+static aero_status perturbed_cp(const aero_uncertainty_input *in, aero_uncertainty_work *w,
+                                aero_unc_input i, size_t k, double *cp)
+{
+    if (fins_only(i))
+        return fin_cp(in, w, k, moves_cp(&in->prepared->c.vehicle, i), cp);
+    return work_cp(in, w, k, cp);
 }
 
 /* cp_sensitivity[i] at every point by a central difference of step h, or
@@ -245,7 +322,7 @@ static aero_status difference(const aero_uncertainty_input *in, aero_uncertainty
     aero_status st = prepare_perturbed(in, w, i, h);
     bool plus = st == AERO_OK;
     for (size_t k = 0; plus && k < n; ++k) {
-        if ((st = work_cp(in, w, k, &cp)) != AERO_OK)
+        if ((st = perturbed_cp(in, w, i, k, &cp)) != AERO_OK)
             return st;
         pts[k].cp_sensitivity[i] = cp;
     }
@@ -257,7 +334,7 @@ static aero_status difference(const aero_uncertainty_input *in, aero_uncertainty
         return st;
     for (size_t k = 0; k < n; ++k) {
         aero_unc_point *u = &pts[k];
-        if (minus && (st = work_cp(in, w, k, &cp)) != AERO_OK)
+        if (minus && (st = perturbed_cp(in, w, i, k, &cp)) != AERO_OK)
             return st;
         if (plus && minus)
             u->cp_sensitivity[i] = (u->cp_sensitivity[i] - cp) / (2.0 * h);
@@ -358,6 +435,9 @@ aero_status aero_uncertainty_linear(const aero_uncertainty_input *in, aero_uncer
         method_bands(in, k, &pts[k]);
         pts[k].has_sensitivity[AERO_UNC_CG] = true;   /* dCP/dCG = 0: the CP ignores the CG */
     }
+    aero_status base = prepare_fin_base(in, work);
+    if (base != AERO_OK)
+        return base;
     static const aero_unc_input DIFFERENCED[] = {AERO_UNC_FIN_SPAN, AERO_UNC_ROOT_CHORD,
                                                  AERO_UNC_FIN_POSITION, AERO_UNC_NOSE_LENGTH};
     for (size_t j = 0; j < sizeof DIFFERENCED / sizeof DIFFERENCED[0]; ++j) {

@@ -478,3 +478,22 @@ aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags
         st = aero_atmosphere(c->conditions.altitude, &out->air);
     return st;
 }
+
+void aeroi_prepared_copy(aero_prepared *dst, const aero_prepared *src)
+{
+    *dst = *src;
+    aero_conditions *s = &dst->c.conditions;
+    if (src->c.conditions.mach == src->default_mach)
+        s->mach = dst->default_mach;
+    if (src->c.conditions.alpha == src->default_alpha)
+        s->alpha = dst->default_alpha;
+}
+
+aero_status aeroi_case_reprepare_fins(aero_prepared *p)
+{
+    if (validate(&p->c, NULL))
+        return AERO_E_INVALID;
+    derive_outlines(&p->c.vehicle);
+    aeroi_geometry_fins(&p->c.vehicle, &p->geometry);
+    return AERO_OK;
+}

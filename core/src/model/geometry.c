@@ -1,5 +1,6 @@
 /* Derived geometry: lengths, areas, fin planform parameters, solids. */
 #include <math.h>
+#include <string.h>
 
 #include "aero/constants.h"
 #include "aero/geometry.h"
@@ -278,7 +279,14 @@ aero_status aeroi_geometry_compute(const aero_vehicle *v, aero_variant variant, 
     out->has_boattail = find_boattail(v, out->reference_diameter, variant, &out->boattail_index);
     out->boattail_half_angle = out->has_boattail ? out->body[out->boattail_index].half_angle : 0.0;
 
-    for (size_t i = 0; i < v->n_fin_sets; ++i)
-        fin_geometry(v, &v->fin_sets[i], &out->fin_sets[i]);
+    aeroi_geometry_fins(v, out);
     return AERO_OK;
+}
+
+void aeroi_geometry_fins(const aero_vehicle *v, aero_geometry *g)
+{
+    for (size_t i = 0; i < v->n_fin_sets; ++i) {
+        memset(&g->fin_sets[i], 0, sizeof g->fin_sets[i]);
+        fin_geometry(v, &v->fin_sets[i], &g->fin_sets[i]);
+    }
 }

@@ -10,6 +10,20 @@
  * checked again (aero_case_prepare() is the public way in). */
 aero_status aeroi_geometry_compute(const aero_vehicle *v, aero_variant variant, aero_geometry *out);
 
+/* The fin sets' part of aeroi_geometry_compute, into g (whose body part
+ * is v's). */
+void aeroi_geometry_fins(const aero_vehicle *v, aero_geometry *g);
+
+/* A copy of a prepared case that points into itself (its default sweeps). */
+void aeroi_prepared_copy(aero_prepared *dst, const aero_prepared *src);
+
+/* p prepared again after a change of its fin sets alone (the perturbed
+ * cases of aero/uncertainty.h): validated as aero_case_prepare validates a
+ * case (no diagnostics), the fins' outlines and geometry derived again,
+ * the rest kept: what aero_case_prepare would give for the changed case.
+ * AERO_E_INVALID when it breaks a rule. */
+aero_status aeroi_case_reprepare_fins(aero_prepared *p);
+
 /* The slope dr/dx of the nose profile aero_nose_radius() at x in
  * [0, length] (clamped outside), in closed form for every shape; +infinity
  * at the tip of a profile that leaves it at a right angle (ellipse, power
