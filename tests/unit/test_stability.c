@@ -195,6 +195,35 @@ static void crossing_interpolation(void **state)
     assert_false(aero_margin_crossing(NULL, m, 4, 1.0, &at));
 }
 
+/* The longest list the analysis takes, shuffled, with signs: angles of
+ * 0.09 k degrees (k = 0..1000, to 90) given as position 7919 k mod 1001,
+ * odd k negative, margins 3 - 0.05 |angle| (linear, so the interpolated
+ * crossing is exact): to 1.0 at 40 degrees, to 0 at 60. Of equal angles the
+ * first given counts (5 before -5 below). One angle more is refused: the
+ * order is sorted on the stack, AERO_STAB_MAX_ALPHA long. */
+static void crossing_long_shuffled(void **state)
+{
+    (void)state;
+    enum { N = AERO_STAB_MAX_ALPHA };
+    static double a[N + 1], m[N + 1];
+    for (size_t k = 0; k < N; ++k) {
+        size_t at = k * 7919u % N;
+        a[at] = (k % 2 ? -0.09 : 0.09) * (double)k;
+        m[at] = 3.0 - 0.05 * 0.09 * (double)k;
+    }
+    double deg = -1;
+    assert_true(aero_margin_crossing(a, m, N, 1.0, &deg));
+    assert_near(deg, 40.0, 1e-9);
+    assert_true(aero_margin_crossing(a, m, N, 0.0, &deg));
+    assert_near(deg, 60.0, 1e-9);
+    a[N] = 1.0;
+    m[N] = 2.95;
+    assert_false(aero_margin_crossing(a, m, N + 1, 1.0, &deg));
+    const double t[] = {5, -5, 0, 10}, tm[] = {1.6, 9.9, 2.0, 0.8};
+    assert_true(aero_margin_crossing(t, tm, 4, 1.0, &deg));
+    assert_near(deg, 8.75, 1e-12);
+}
+
 static void margin_at_angle(void **state)
 {
     (void)state;
@@ -971,6 +1000,7 @@ int main(void)
         cmocka_unit_test(suggested_margin_table),
         cmocka_unit_test(gust_angle_hand_calculation),
         cmocka_unit_test(crossing_interpolation),
+        cmocka_unit_test(crossing_long_shuffled),
         cmocka_unit_test(margin_at_angle),
         cmocka_unit_test(damping_hand_calculation),
         cmocka_unit_test(damping_speed_guard),

@@ -39,8 +39,13 @@ AERO_API aero_margin_range aero_suggested_margin(aero_profile p, int stage);
 /* "calm", "windy", "jetstream", "transonic"; "unknown" otherwise. */
 AERO_API const char *aero_profile_name(aero_profile p);
 
+/* The most angles of attack the analysis takes: it orders them by angle
+ * once, on its stack (as many as the daemon's longest sweep). */
+#define AERO_STAB_MAX_ALPHA 1001
+
 /* The other methods' results the analysis reads. mach[] and alpha[] may be
- * empty (n = 0); alpha[] are at setup->alpha_mach. */
+ * empty (n = 0); alpha[] are at setup->alpha_mach, at most
+ * AERO_STAB_MAX_ALPHA of them. */
 typedef struct {
     const aero_prepared *prepared;  /* the vehicle, flight and thresholds */
     const aero_barrowman_result *barrowman;
@@ -225,9 +230,10 @@ AERO_API double aero_gust_angle_deg(double gust_speed, double vehicle_speed);
 AERO_API double aero_min_rail_exit_speed(double gust_speed, double limit_deg);
 
 /* The first angle (degrees, >= 0, taken as |alpha_deg[i]|, in increasing
- * order) at which margin[] falls to threshold, by linear interpolation;
- * false if it never does. The first angle itself when its margin is already
- * at or below. */
+ * order; of equal angles the first given) at which margin[] falls to
+ * threshold, by linear interpolation; false if it never does, or for more
+ * than AERO_STAB_MAX_ALPHA angles. The first angle itself when its margin
+ * is already at or below. */
 AERO_API bool aero_margin_crossing(const double *alpha_deg, const double *margin, size_t n,
                                    double threshold, double *out_deg);
 /* margin[] at angle alpha_deg (>= 0) by linear interpolation over

@@ -169,8 +169,8 @@ static void margin_series(const aero_stability_input *in, size_t i, aero_cg_stab
     }
 }
 
-static void cg_margins(const aero_stability_input *in, aero_stability_result *r,
-                       aero_cg_stability *c)
+static void cg_margins(const aero_stability_input *in, const size_t *order,
+                       aero_stability_result *r, aero_cg_stability *c)
 {
     const aero_geometry *g = &in->prepared->geometry;
     double d = g->reference_diameter, L = g->length, x = c->x;
@@ -227,7 +227,7 @@ static void cg_margins(const aero_stability_input *in, aero_stability_result *r,
     /* Angle of attack. */
     if (in->n_alpha == 0)
         return;
-    aeroi_series s = {in->n_alpha, NULL, NULL, in->alpha, x, d};
+    aeroi_series s = {in->n_alpha, NULL, NULL, in->alpha, x, d, order};
     c->has_alpha = true;
     for (size_t k = 0; k < s.n; ++k) {
         double m = aeroi_series_margin(&s, k), a = aeroi_series_angle(&s, k);
@@ -621,7 +621,8 @@ aero_status aero_stability_analyze(const aero_stability_input *in, aero_stabilit
                                    aero_diags *diags)
 {
     if (!in || !out || !in->prepared || !in->barrowman || !in->setup || (in->n_mach && !in->mach) ||
-        (in->n_alpha && !in->alpha) || !limits_ok(&in->prepared->c.limits) ||
+        (in->n_alpha && !in->alpha) || in->n_alpha > AERO_STAB_MAX_ALPHA ||
+        !limits_ok(&in->prepared->c.limits) ||
         in->prepared->c.flight.n_cg_positions > AERO_MAX_CG_POSITIONS)
         return AERO_E_ARG;
     const aero_flight *fl = &in->prepared->c.flight;
@@ -646,8 +647,13 @@ aero_status aero_stability_analyze(const aero_stability_input *in, aero_stabilit
 
     recommendation(in, fl, out);
     gust(fl, out);
+    /* The angles in increasing order, once for every CG (on the stack: at
+     * most AERO_STAB_MAX_ALPHA of them). */
+    size_t by_angle[AERO_STAB_MAX_ALPHA];
+    aeroi_series angles = {in->n_alpha, NULL, NULL, in->alpha, 0.0, 1.0, NULL};
+    aeroi_series_order(&angles, by_angle);
     for (size_t i = 0; i < out->n_cg; ++i) {
-        cg_margins(in, out, &out->cg[i]);
+        cg_margins(in, by_angle, out, &out->cg[i]);
         margin_series(in, i, &out->cg[i]);
         aero_cg_stability *c = &out->cg[i];
         if (!out->has_margin || c->min.calibers < out->min.calibers) {

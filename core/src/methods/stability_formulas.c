@@ -69,60 +69,59 @@ double aeroi_series_margin(const aeroi_series *s, size_t i)
     return s->pts ? (s->pts[i].cp - s->cg) / s->d : s->margin[i];
 }
 
-/* The point with the smallest angle above `after` (any angle when first);
- * SIZE_MAX if none. The angle lists are short (at most a few hundred): a
- * scan per step keeps the core free of scratch memory. */
-static size_t next_point(const aeroi_series *s, double after, bool first)
+/* Whether point i comes before point j: by angle, then by index. */
+static bool before(const aeroi_series *s, size_t i, size_t j)
 {
-    size_t best = SIZE_MAX;
-    double best_a = 0.0;
-    for (size_t i = 0; i < s->n; ++i) {
-        double a = aeroi_series_angle(s, i);
-        if ((first || a > after) && (best == SIZE_MAX || a < best_a)) {
-            best = i;
-            best_a = a;
-        }
+    double ai = aeroi_series_angle(s, i), aj = aeroi_series_angle(s, j);
+    return ai < aj || (ai == aj && i < j);
+}
+
+/* Restores the max-heap order[0..n) below position at. */
+static void sift_down(const aeroi_series *s, size_t *order, size_t at, size_t n)
+{
+    for (size_t child; (child = 2 * at + 1) < n; at = child) {
+        if (child + 1 < n && before(s, order[child], order[child + 1]))
+            ++child;
+        if (!before(s, order[at], order[child]))
+            return;
+        size_t t = order[at];
+        order[at] = order[child];
+        order[child] = t;
     }
-    return best;
 }
 
-/* Whether the angles already increase with the index (a range from 0 up):
- * then the walk is linear. */
-static bool ascending(const aeroi_series *s)
+void aeroi_series_order(const aeroi_series *s, size_t *order)
 {
-    for (size_t i = 1; i < s->n; ++i)
-        if (aeroi_series_angle(s, i) < aeroi_series_angle(s, i - 1))
-            return false;
-    return true;
+    for (size_t i = 0; i < s->n; ++i)
+        order[i] = i;
+    for (size_t i = s->n / 2; i-- > 0;)
+        sift_down(s, order, i, s->n);
+    for (size_t end = s->n; end-- > 1;) {
+        size_t t = order[0];
+        order[0] = order[end];
+        order[end] = t;
+        sift_down(s, order, 0, end);
+    }
 }
 
+/* The walk visits each angle once, at its first point, in increasing
+ * order; the crossing interpolates between two visited points. */
 bool aeroi_series_crossing(const aeroi_series *s, double threshold, double *out_deg)
 {
-    bool linear = ascending(s);
-    size_t i = linear ? (s->n ? 0 : SIZE_MAX) : next_point(s, 0.0, true);
-    if (i == SIZE_MAX)
+    if (s->n == 0)
         return false;
+    size_t i = s->order[0];
     double a0 = aeroi_series_angle(s, i), m0 = aeroi_series_margin(s, i);
     if (m0 <= threshold) {
         *out_deg = a0;
         return true;
     }
-    for (;;) {
-        size_t j;
-        if (linear) {
-            /* The next larger angle: skip repeats of this one. */
-            j = i + 1;
-            while (j < s->n && aeroi_series_angle(s, j) <= a0)
-                ++j;
-            if (j >= s->n)
-                return false;
-            i = j;
-        } else {
-            j = next_point(s, a0, false);
-            if (j == SIZE_MAX)
-                return false;
-        }
-        double a1 = aeroi_series_angle(s, j), m1 = aeroi_series_margin(s, j);
+    for (size_t k = 1; k < s->n; ++k) {
+        size_t j = s->order[k];
+        double a1 = aeroi_series_angle(s, j);
+        if (a1 <= a0)
+            continue;   /* a later point of the same angle */
+        double m1 = aeroi_series_margin(s, j);
         if (m1 <= threshold) {
             /* m0 > threshold >= m1: the denominator is positive. */
             *out_deg = a0 + (m0 - threshold) * (a1 - a0) / (m0 - m1);
@@ -131,6 +130,7 @@ bool aeroi_series_crossing(const aeroi_series *s, double threshold, double *out_
         a0 = a1;
         m0 = m1;
     }
+    return false;
 }
 
 bool aeroi_series_at(const aeroi_series *s, double at_deg, double *out)
@@ -162,9 +162,11 @@ bool aeroi_series_at(const aeroi_series *s, double at_deg, double *out)
 bool aero_margin_crossing(const double *alpha_deg, const double *margin, size_t n, double threshold,
                           double *out_deg)
 {
-    if ((n && (!alpha_deg || !margin)) || !out_deg)
+    if ((n && (!alpha_deg || !margin)) || !out_deg || n > AERO_STAB_MAX_ALPHA)
         return false;
-    aeroi_series s = {n, alpha_deg, margin, NULL, 0.0, 1.0};
+    size_t order[AERO_STAB_MAX_ALPHA];
+    aeroi_series s = {n, alpha_deg, margin, NULL, 0.0, 1.0, order};
+    aeroi_series_order(&s, order);
     return aeroi_series_crossing(&s, threshold, out_deg);
 }
 
@@ -173,7 +175,7 @@ bool aero_margin_at_angle(const double *alpha_deg, const double *margin, size_t 
 {
     if ((n && (!alpha_deg || !margin)) || !out)
         return false;
-    aeroi_series s = {n, alpha_deg, margin, NULL, 0.0, 1.0};
+    aeroi_series s = {n, alpha_deg, margin, NULL, 0.0, 1.0, NULL};   /* a scan: no order */
     return aeroi_series_at(&s, at_deg, out);
 }
 

@@ -13,7 +13,13 @@ typedef struct {
     const double *margin;
     const aero_extended_alpha_point *pts;   /* or points, margins about cg */
     double cg, d;
+    const size_t *order;                    /* aeroi_series_order's */
 } aeroi_series;
+
+/* order[0..n) = the points' indices by increasing angle, a tie by index
+ * (the first point of an angle first): sorted once for every crossing of
+ * every CG, in n log n (heapsort, in place). */
+void aeroi_series_order(const aeroi_series *s, size_t *order);
 
 /* |alpha| of point i in degrees, and its margin in calibres. */
 double aeroi_series_angle(const aeroi_series *s, size_t i);
