@@ -262,11 +262,53 @@ static void lookup_split_reports_as_one(void **state)
     assert_true(isnan(aeroi_lookup2_value(&grid, (double)NAN, 1.0)));
 }
 
+/* A look-up at positions located once (aeroi_locate, aeroi_lookup2_at)
+ * is aeroi_lookup2: the grid's value at (0.5, 2) by hand; clamps reported
+ * alike at each use (a repeat counted); a NaN position gives NaN and no
+ * note. */
+static void lookup_at_positions(void **state)
+{
+    (void)state;
+    /* at x = 0.5 (t = 0.25) between columns y = 1 (3 and 11) and 3 (7 and 3),
+     * y = 2 (t = 0.5): lower 0.75 x 3 + 0.25 x 11 = 5, upper 0.75 x 7 +
+     * 0.25 x 3 = 6, value 5.5 */
+    aero_table_pos px = aeroi_locate(grid.x, grid.nx, 0.5), py = aeroi_locate(grid.y, grid.ny, 2.0);
+    assert_true(px.ok && !px.clamped && px.i == 0);
+    assert_exact(px.t, 0.25);
+    assert_true(py.ok && py.i == 1);
+    assert_exact(aeroi_interp2_at(&grid, &px, &py), 5.5);
+    aero_diag a_store[4], b_store[4];
+    aero_diags a = aero_diags_over(a_store, 4), b = aero_diags_over(b_store, 4);
+    aeroi_lookup_ctx ca = {&a, AERO_PART_NOSE, 0, AERO_FIELD_LENGTH, 0.7, false, 0.0};
+    aeroi_lookup_ctx cb = ca;
+    cb.diags = &b;
+    aero_table_pos qx = aeroi_locate(grid.x, grid.nx, -5.0),
+                   qy = aeroi_locate(grid.y, grid.ny, 9.0);
+    assert_true(qx.clamped && qy.clamped);
+    for (int k = 0; k < 3; ++k) {
+        assert_exact(aeroi_lookup2_at(&grid, &qx, AEROI_P_MACH, &qy, "y", &cb),
+                     aeroi_lookup2(&grid, -5.0, AEROI_P_MACH, 9.0, "y", &ca));
+    }
+    assert_int_equal(b.n, 2);
+    for (size_t i = 0; i < 2; ++i) {
+        assert_int_equal(b.items[i].count, 3);
+        assert_exact(b.items[i].value, a.items[i].value);
+        assert_exact(b.items[i].lo, a.items[i].lo);
+        assert_exact(b.items[i].hi, a.items[i].hi);
+    }
+    aero_table_pos bad = aeroi_locate(grid.y, grid.ny, (double)NAN);
+    assert_false(bad.ok);
+    assert_true(isnan(aeroi_lookup2_at(&grid, &qx, AEROI_P_MACH, &bad, "y", &cb)));
+    assert_int_equal(b.n, 2);
+    assert_int_equal(b.items[0].count, 3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(interp1_between_breakpoints),
         cmocka_unit_test(lookup_split_reports_as_one),
+        cmocka_unit_test(lookup_at_positions),
         cmocka_unit_test(interp1_exact_at_breakpoints),
         cmocka_unit_test(interp1_clamps_and_reports),
         cmocka_unit_test(interp1_continuous),

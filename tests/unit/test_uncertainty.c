@@ -11,6 +11,9 @@
 #include <string.h>
 
 #include "aero/aero.h"
+#include "components/components.h"
+#include "methods/extended_cp.h"
+#include "model/model.h"
 #include "vehicles.h"
 
 /* ---- The hand-worked vehicle --------------------------------------------
@@ -272,6 +275,69 @@ static void sensitivities_match_finite_differences(void **state)
     free(f);
 }
 
+/* A fin perturbation's fast path against a full analysis of the perturbed
+ * case (aero_case_prepare, aero_extended_prepare, aero_extended_at_mach):
+ * the fins' geometry and the CP at every Mach equal bit for bit, for
+ * every vehicle of vehicles.h and a span, chord and position change; the
+ * fins of hpr_boattail moved 1 m aft, off the body, are invalid in both. */
+static void fin_path_is_a_full_analysis(void **state)
+{
+    (void)state;
+    aero_vehicle (*const vehicles[])(void) = {alpha3, hpr_boattail, aspire_vehicle,
+                                              alpha3_elliptical, alpha3_outline};
+    const double mach[] = {0.0, 0.5, 0.95, 1.05, 1.15, 1.3, 2.0, 4.0};
+    aero_prepared *p = calloc(3, sizeof *p);
+    aero_extended_setup *s = calloc(3, sizeof *s);
+    aero_extended_point *pt = calloc(2, sizeof *pt);
+    assert_true(p && s && pt);
+    for (size_t v = 0; v < COUNT(vehicles); ++v) {
+        aero_case c;
+        aero_case_defaults(&c);
+        c.vehicle = vehicles[v]();
+        assert_int_equal(aero_case_prepare(&c, &p[0], NULL), AERO_OK);
+        assert_int_equal(aero_extended_prepare(&p[0], &s[0], NULL), AERO_OK);
+        const aero_unc_input inputs[] = {AERO_UNC_FIN_SPAN, AERO_UNC_ROOT_CHORD,
+                                         AERO_UNC_FIN_POSITION};
+        for (size_t j = 0; j < COUNT(inputs); ++j) {
+            double h = j == 1 ? -2e-3 : 1e-3;
+            aero_case full = p[0].c;
+            perturbed(&full, inputs[j], h);
+            aeroi_prepared_copy(&p[2], &p[0]);
+            p[2].c.vehicle.fin_sets[0] = full.vehicle.fin_sets[0];
+            s[2] = s[0];
+            aero_status st = aero_case_prepare(&full, &p[1], NULL);
+            assert_int_equal(aeroi_case_reprepare_fins(&p[2]), st);
+            if (st != AERO_OK)
+                continue;
+            assert_memory_equal(&p[1].geometry.fin_sets[0], &p[2].geometry.fin_sets[0],
+                                sizeof p[1].geometry.fin_sets[0]);
+            assert_int_equal(aero_extended_prepare(&p[1], &s[1], NULL), AERO_OK);
+            aeroi_fins_prepare(&p[2].c.vehicle, &p[2].geometry, &s[2], NULL);
+            for (size_t k = 0; k < COUNT(mach); ++k) {
+                double fast = 0.0;
+                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], mach[k], &pt[0], NULL),
+                                 AERO_OK);
+                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], mach[k], &pt[1], NULL),
+                                 AERO_OK);
+                assert_int_equal(aeroi_extended_cp_fins(&s[2], &pt[0], &fast), AERO_OK);
+                assert_memory_equal(&fast, &pt[1].cp, sizeof fast);
+            }
+        }
+    }
+    aero_case off;
+    aero_case_defaults(&off);
+    off.vehicle = hpr_boattail();
+    assert_int_equal(aero_case_prepare(&off, &p[0], NULL), AERO_OK);
+    aeroi_prepared_copy(&p[2], &p[0]);
+    p[2].c.vehicle.fin_sets[0].position += 1.0;
+    off.vehicle.fin_sets[0].position += 1.0;
+    assert_int_equal(aero_case_prepare(&off, &p[1], NULL), AERO_E_INVALID);
+    assert_int_equal(aeroi_case_reprepare_fins(&p[2]), AERO_E_INVALID);
+    free(p);
+    free(s);
+    free(pt);
+}
+
 /* The boat-tail vehicle with its CG at 1.40 m: about 1.35 cal of nominal
  * margin at its lowest, a calm flight's 1.0 recommended, and a band of
  * several tenths (the extended method's transonic CP band): it passes on
@@ -355,6 +421,7 @@ int main(void)
         cmocka_unit_test(hand_worked_linear_propagation),
         cmocka_unit_test(sampled_agrees_with_linear),
         cmocka_unit_test(sensitivities_match_finite_differences),
+        cmocka_unit_test(fin_path_is_a_full_analysis),
         cmocka_unit_test(passes_nominally_fails_worst_case),
         cmocka_unit_test(rejects_bad_tolerances),
         cmocka_unit_test(generator_is_splitmix64),
