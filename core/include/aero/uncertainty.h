@@ -110,7 +110,7 @@ typedef struct {
     double threshold;             /* calibres the worst case should keep */
 } aero_uncertainty_input;
 
-/* Room for the perturbed analyses: caller-owned, about 55 kB. A case whose
+/* Room for the perturbed analyses: caller-owned, about 57 kB. A case whose
  * fins alone are perturbed (span, root chord, position, thickness) is the
  * nominal one prepared again where the fins enter: fin_p, a copy of the
  * nominal prepared case with its fin sets changed, and fin_s, its setup,
