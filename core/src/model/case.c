@@ -3,6 +3,7 @@
 #include "aero/case.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "aero/constants.h"
@@ -464,8 +465,10 @@ aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags
         return AERO_E_ARG;
     if (validate(c, diags))
         return AERO_E_INVALID;
-    memset(out, 0, sizeof *out);
+    /* The case is copied whole; only what is derived from it is cleared
+     * (zeroing all of it first cost as much as the copy). */
     out->c = *c;
+    memset(&out->geometry, 0, sizeof *out - offsetof(aero_prepared, geometry));
     derive_outlines(&out->c.vehicle);
     default_sweeps(out);
     drag_input(out);
@@ -474,4 +477,23 @@ aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags
     if (st == AERO_OK)
         st = aero_atmosphere(c->conditions.altitude, &out->air);
     return st;
+}
+
+void aeroi_prepared_copy(aero_prepared *dst, const aero_prepared *src)
+{
+    *dst = *src;
+    aero_conditions *s = &dst->c.conditions;
+    if (src->c.conditions.mach == src->default_mach)
+        s->mach = dst->default_mach;
+    if (src->c.conditions.alpha == src->default_alpha)
+        s->alpha = dst->default_alpha;
+}
+
+aero_status aeroi_case_reprepare_fins(aero_prepared *p)
+{
+    if (validate(&p->c, NULL))
+        return AERO_E_INVALID;
+    derive_outlines(&p->c.vehicle);
+    aeroi_geometry_fins(&p->c.vehicle, &p->geometry);
+    return AERO_OK;
 }

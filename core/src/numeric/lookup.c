@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "model/model.h"
+
 const char AEROI_P_MACH[] = "Mach";
 const char AEROI_P_ALPHA[] = "alpha_deg";
 
@@ -60,6 +62,30 @@ void aeroi_lookup2_notes(const aeroi_table2 *t, double x, const char *param_x, d
     clamp_note(t->source, param_y, &cy, c);
 }
 
+/* A position's clamp, noted as clamp_note notes a clamp report. */
+static void pos_note(const char *source, const char *param, const aero_table_pos *p,
+                     const aeroi_lookup_ctx *c)
+{
+    if (p->clamped)
+        aeroi_note_at(AERO_D_TABLE_CLAMPED, AERO_WARNING, source, param, p->input, p->lo, p->hi, c);
+}
+
+void aeroi_lookup2_at_notes(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                            const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c)
+{
+    if (!x->ok || !y->ok)
+        return;
+    pos_note(t->source, param_x, x, c);
+    pos_note(t->source, param_y, y, c);
+}
+
+double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
+                        const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c)
+{
+    aeroi_lookup2_at_notes(t, x, param_x, y, param_y, c);
+    return aeroi_interp2_at(t, x, y);
+}
+
 void aeroi_check_range(aero_code code, aero_severity sev, const char *source, const char *param,
                        double value, double lo, double hi, const aeroi_lookup_ctx *c)
 {
@@ -85,6 +111,9 @@ static aero_diag note(aero_code code, aero_severity sev, aero_part part, size_t 
 void aeroi_note_at(aero_code code, aero_severity sev, const char *source, const char *param,
                    double value, double lo, double hi, const aeroi_lookup_ctx *c)
 {
+    aero_path at = {.part = c->part, .index = c->index, .field = c->field};
+    if (!c->diags || aeroi_diag_merge(c->diags, code, at, source, param, value, lo, hi))
+        return;   /* no sink, or a repeat: nothing to build */
     aero_diag d = note(code, sev, c->part, c->index, c->field, source, param, value, lo, hi);
     d.has_mach = c->mach >= 0.0;
     d.mach = c->mach;
