@@ -283,6 +283,112 @@ static void test_points_per_mach(void **state)
     aerod_analysis_free(a);
 }
 
+/* The plot's scale from its tick labels: each label's value and the
+ * position of the grid line before it (x1 for the x axis, y1 for y); the
+ * first and last label give the linear map. */
+typedef struct {
+    double v0, p0, v1, p1;
+} scale;
+
+static void tick_scale(xmlNodePtr n, const char *cls, const char *pos, scale *s, int *seen)
+{
+    for (; n; n = n->next) {
+        if (n->type != XML_ELEMENT_NODE)
+            continue;
+        xmlChar *c = xmlGetProp(n, (const xmlChar *)"class");
+        bool hit = c && strcmp((const char *)c, cls) == 0;
+        xmlFree(c);
+        if (hit) {
+            xmlChar *text = xmlNodeGetContent(n);
+            double v = strtod((const char *)text, NULL),
+                   at = attr(xmlPreviousElementSibling(n), pos);
+            xmlFree(text);
+            if (*seen == 0) {
+                s->v0 = v;
+                s->p0 = at;
+            }
+            s->v1 = v;
+            s->p1 = at;
+            ++*seen;
+        }
+        tick_scale(n->children, cls, pos, s, seen);
+    }
+}
+
+static double map(const scale *s, double v)
+{
+    return s->p0 + (v - s->v0) * (s->p1 - s->p0) / (s->v1 - s->v0);
+}
+
+/* Whether the polygon has a vertex within 0.05 units of (x, y). */
+static bool has_vertex(xmlNodePtr polygon, double x, double y)
+{
+    xmlChar *pts = xmlGetProp(polygon, (const xmlChar *)"points");
+    bool hit = false;
+    for (const char *p = (const char *)pts; *p;) {
+        char *end;
+        double vx = strtod(p, &end), vy = strtod(end + 1, &end);
+        hit = hit || (fabs(vx - x) <= 0.05 && fabs(vy - y) <= 0.05);
+        p = end;
+    }
+    xmlFree(pts);
+    return hit;
+}
+
+/* The margins' uncertainty drawn where the analysis puts it. alpha3 gives
+ * no tolerance and flies subsonic, so Barrowman's band is its measured CP
+ * error alone: 0.5144 cal (validation/bounds.json, subsonic, barrowman,
+ * cp mean), 0.5144 x 24 mm = 12.3456 mm each side of its CP in the side
+ * view, 2 x 0.0123456 m x (880 / 0.3 m) = 72.43 units wide. In the margin
+ * plot each Mach's band runs from margin - band to margin + band, at the
+ * scale the tick labels give, and Barrowman's is a strip over the sweep. */
+static void test_uncertainty_bands(void **state)
+{
+    (void)state;
+    aerod_analysis *a = analysis_of(BODY, BODY_LEN);
+    assert_true(a->has_unc);
+    assert_int_equal(a->n_unc, 6);   /* Barrowman, then Mach 0.1 to 0.5 */
+    const aero_unc_point *b0 = &a->unc[0];
+    assert_near(b0->band, 0.5144, 1e-9);
+    xmlDocPtr doc = render(a, AEROD_IMAGE_SIDE_VIEW);
+    assert_non_null(doc);
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    xmlNodePtr band = find_id(root, "cp-barrowman-band");
+    assert_non_null(band);
+    double k = 880 / 0.3;
+    assert_near(attr(band, "width"), 72.43, 0.01);
+    assert_near(attr(band, "x"), 40 + (b0->cp - 0.0123456) * k, 0.01);
+    assert_rel(attr(band, "data-band-m"), 0.0123456, 1e-5);
+    assert_non_null(find_id(root, "cp-extended-band"));
+    assert_non_null(find_id(root, "caption-band"));
+    xmlFreeDoc(doc);
+
+    doc = render(a, AEROD_IMAGE_MARGIN);
+    assert_non_null(doc);
+    root = xmlDocGetRootElement(doc);
+    scale sx = {0}, sy = {0};
+    int nx = 0, ny = 0;
+    tick_scale(root, "x-tick", "x1", &sx, &nx);
+    tick_scale(root, "y-tick", "y1", &sy, &ny);
+    assert_true(nx >= 2 && ny >= 2);
+    xmlNodePtr ext = find_id(root, "band-extended"), bar = find_id(root, "band-barrowman");
+    assert_non_null(ext);
+    assert_non_null(bar);
+    for (size_t i = 1; i < a->n_unc; ++i) {
+        const aero_unc_point *pt = &a->unc[i];
+        assert_true(has_vertex(ext, map(&sx, pt->mach), map(&sy, pt->margin + pt->band)));
+        assert_true(has_vertex(ext, map(&sx, pt->mach), map(&sy, pt->margin - pt->band)));
+    }
+    const double ends[] = {0.1, 0.5};   /* the sweep's first and last Mach */
+    for (size_t i = 0; i < 2; ++i) {
+        assert_true(has_vertex(bar, map(&sx, ends[i]), map(&sy, b0->margin + 0.5144)));
+        assert_true(has_vertex(bar, map(&sx, ends[i]), map(&sy, b0->margin - 0.5144)));
+    }
+    assert_non_null(find_id(root, "legend-band"));
+    xmlFreeDoc(doc);
+    aerod_analysis_free(a);
+}
+
 /* A name with markup is text in the title; a vehicle without a CG has no
  * margin plot and no CG marks. */
 static void test_escaping_and_availability(void **state)
@@ -315,6 +421,8 @@ static void test_escaping_and_availability(void **state)
     xmlFree(text);
     assert_null(find_id(root, "cg-launch"));
     assert_non_null(find_id(root, "cp-barrowman"));
+    assert_null(find_id(root, "cp-barrowman-band"));   /* no margin, no band */
+    assert_null(find_id(root, "caption-band"));
     xmlFreeDoc(doc);
     assert_false(aerod_image_available(a, AEROD_IMAGE_MARGIN));
     aerod_analysis_free(a);
@@ -326,6 +434,7 @@ int main(void)
         cmocka_unit_test(test_well_formed),
         cmocka_unit_test(test_side_view_scale),
         cmocka_unit_test(test_points_per_mach),
+        cmocka_unit_test(test_uncertainty_bands),
         cmocka_unit_test(test_escaping_and_availability),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -1,5 +1,6 @@
 /* The plots: against Mach, CN_alpha (the extended method with its tolerance
- * band, Barrowman), CP, the static margin and the total CD; against the
+ * band, Barrowman), CP, the static margin (with the uncertainty's band when
+ * the analysis has one) and the total CD; against the
  * angle of attack, CN and CP. One <circle> per point of a method that
  * varies, carrying its abscissa (data-mach or data-alpha-deg) and its value
  * (data-value, in the axis's unit); Mach-independent Barrowman values are a
@@ -29,6 +30,8 @@ typedef struct {
     const char *color;
     const double *y;
     const double *lo, *hi;   /* a band, or NULL */
+    const double *band_x;    /* its abscissae, band_n of them; NULL: the plot's */
+    size_t band_n;
     bool points;             /* circles; else a dashed line */
 } series;
 
@@ -40,6 +43,7 @@ typedef struct {
     const double *x;
     size_t ns;
     series s[MAX_SERIES];
+    const char *const *band_legend;   /* the lines saying what the bands are, or NULL */
 } plot;
 
 typedef struct {
@@ -122,20 +126,28 @@ static void draw_axes(svg *s, const plot *p, const axis *ax, const axis *ay)
     svg_text(s, LEFT, 24, "plot-title", NULL, p->title);
 }
 
+static const double *band_x(const plot *p, const series *se, size_t *n)
+{
+    *n = se->band_x ? se->band_n : p->n;
+    return se->band_x ? se->band_x : p->x;
+}
+
 static void draw_series(svg *s, const plot *p, const series *se, const axis *ax, const axis *ay)
 {
     char id[64];
     if (se->lo && se->hi) {
+        size_t n;
+        const double *x = band_x(p, se, &n);
         snprintf(id, sizeof id, "band-%s", se->id);
         svg_raw(s, "<polygon class=\"band\" fill-opacity=\"0.18\" stroke=\"none\"");
         svg_attr(s, "id", id);
         svg_attr(s, "fill", se->color);
         svg_raw(s, " points=\"");
-        for (size_t i = 0; i < 2 * p->n; ++i) {
-            size_t j = i < p->n ? i : 2 * p->n - 1 - i;
-            double v = i < p->n ? se->lo[j] : se->hi[j];
+        for (size_t i = 0; i < 2 * n; ++i) {
+            size_t j = i < n ? i : 2 * n - 1 - i;
+            double v = i < n ? se->lo[j] : se->hi[j];
             svg_raw(s, i ? " " : "");
-            svg_coord(s, px(ax, p->x[j], LEFT, RIGHT));
+            svg_coord(s, px(ax, x[j], LEFT, RIGHT));
             svg_raw(s, ",");
             svg_coord(s, px(ay, v, BOTTOM, TOP));
         }
@@ -188,6 +200,18 @@ static void draw_legend(svg *s, const plot *p)
         svg_raw(s, "/>\n");
         svg_text(s, RIGHT + 46, y + 4, "legend-label", NULL, se->label);
     }
+    for (size_t k = 0; p->band_legend && p->band_legend[k]; ++k) {
+        double y = TOP + 10 + 22.0 * (double)p->ns + 16.0 * (double)k;
+        if (k == 0) {
+            svg_raw(s, "<rect id=\"legend-band\" fill=\"#57606a\" fill-opacity=\"0.18\"");
+            svg_px(s, "x", RIGHT + 16);
+            svg_px(s, "y", y - 6);
+            svg_px(s, "width", 24);
+            svg_px(s, "height", 12);
+            svg_raw(s, "/>\n");
+        }
+        svg_text(s, RIGHT + 46, y + 4, "legend-label", NULL, p->band_legend[k]);
+    }
     svg_raw(s, "</g>\n");
 }
 
@@ -198,12 +222,15 @@ static bool draw(const plot *p, aerod_outbuf *out)
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     for (size_t i = 0; i < p->n; ++i) {
         extend(p->x[i], &xlo, &xhi);
-        for (size_t k = 0; k < p->ns; ++k) {
+        for (size_t k = 0; k < p->ns; ++k)
             extend(p->s[k].y[i], &ylo, &yhi);
-            if (p->s[k].lo) {
-                extend(p->s[k].lo[i], &ylo, &yhi);
-                extend(p->s[k].hi[i], &ylo, &yhi);
-            }
+    }
+    for (size_t k = 0; k < p->ns; ++k) {
+        size_t n;
+        band_x(p, &p->s[k], &n);
+        for (size_t i = 0; p->s[k].lo && i < n; ++i) {
+            extend(p->s[k].lo[i], &ylo, &yhi);
+            extend(p->s[k].hi[i], &ylo, &yhi);
         }
     }
     axis ax = nice_axis(xlo, xhi), ay = nice_axis(ylo, yhi);
@@ -232,8 +259,20 @@ static bool all_finite(const double *v, size_t n)
 
 static const char EXT_COLOR[] = "#8250df", BAR_COLOR[] = "#cf222e", BURN_COLOR[] = "#1a7f37";
 
-/* The columns of a plot, n values each. */
-enum { COL_X, COL_A, COL_A_LO, COL_A_HI, COL_B, COL_C, N_COLS };
+/* The columns of a plot, room values each. */
+enum {
+    COL_X,
+    COL_A,
+    COL_A_LO,
+    COL_A_HI,
+    COL_B,
+    COL_B_LO,
+    COL_B_HI,
+    COL_C,
+    COL_BAND_X,
+    COL_BAR_X,
+    N_COLS
+};
 
 static void add(plot *p, const char *id, const char *label, const char *color, const double *y,
                 bool points)
@@ -245,6 +284,92 @@ static void add(plot *p, const char *id, const char *label, const char *color, c
     se->color = color;
     se->y = y;
     se->points = points;
+}
+
+void aerod_band_worst_text(const aerod_band *b, char *buf, size_t cap)
+{
+    const aero_unc_point *w = &b->points[b->summary->worst_point];
+    char wm[SVG_NUMBER_MAX], wb[SVG_NUMBER_MAX], at[SVG_NUMBER_MAX + 24];
+    svg_number(round(b->summary->worst_min * 100) / 100, wm);
+    svg_number(round(b->summary->band_at_worst * 100) / 100, wb);
+    if (w->method == AERO_METHOD_BARROWMAN) {
+        snprintf(at, sizeof at, "Barrowman");
+    } else {
+        char mach[SVG_NUMBER_MAX];
+        snprintf(at, sizeof at, "extended, Mach %s", svg_number(w->mach, mach));
+    }
+    snprintf(buf, cap, "%s cal (%s; band %s cal)", wm, at, wb);
+}
+
+/* The series of that id, or NULL. */
+static series *series_of(plot *p, const char *id)
+{
+    for (size_t k = 0; k < p->ns; ++k)
+        if (strcmp(p->s[k].id, id) == 0)
+            return &p->s[k];
+    return NULL;
+}
+
+/* The margin plot's bands from the uncertainty: margin +- band at each of
+ * its Mach points (the envelope's) around the extended curve at the
+ * aft-most CG, and Barrowman's (Mach 0) as a strip along its line; the
+ * legend and the description say what they are and which margin the
+ * verdict used. col: the extended band's x, lo, hi, then Barrowman's. */
+static void margin_bands(const aerod_analysis *a, plot *p, double *const col[6], char *desc,
+                         size_t cap)
+{
+    static const char *const worst[] = {"Band: method error", "+ tolerances, RSS",
+                                        "Verdict: worst case", NULL};
+    static const char *const nominal[] = {"Band: method error", "+ tolerances, RSS",
+                                          "Verdict: nominal", NULL};
+    aerod_band b;
+    if (!aerod_render_band(a, &b))
+        return;
+    const aero_mass *mass = &a->p.c.vehicle.mass;
+    bool burnout = mass->has_cg_burnout && mass->cg_burnout > mass->cg;
+    series *ext = series_of(p, burnout ? "extended-burnout" : "extended");
+    size_t k = 0;
+    for (size_t i = 0; i < b.n; ++i) {
+        const aero_unc_point *pt = &b.points[i];
+        if (pt->method != AERO_METHOD_EXTENDED)
+            continue;
+        col[0][k] = pt->mach;
+        col[1][k] = pt->margin - pt->band;
+        col[2][k++] = pt->margin + pt->band;
+    }
+    if (ext && k > 0) {
+        ext->lo = col[1];
+        ext->hi = col[2];
+        ext->band_x = col[0];
+        ext->band_n = k;
+    }
+    series *bar = series_of(p, "barrowman");
+    const aero_unc_point *b0 = &b.points[0];
+    if (bar && b0->method == AERO_METHOD_BARROWMAN) {
+        double xlo = p->x[0], xhi = p->x[0];
+        for (size_t i = 1; i < p->n; ++i) {
+            xlo = fmin(xlo, p->x[i]);
+            xhi = fmax(xhi, p->x[i]);
+        }
+        for (size_t j = 0; j < 2; ++j) {
+            col[3][j] = j ? xhi : xlo;
+            col[4][j] = b0->margin - b0->band;
+            col[5][j] = b0->margin + b0->band;
+        }
+        bar->lo = col[4];
+        bar->hi = col[5];
+        bar->band_x = col[3];
+        bar->band_n = 2;
+    }
+    char at[96];
+    aerod_band_worst_text(&b, at, sizeof at);
+    snprintf(desc, cap,
+             "%s The shaded bands are the margin's uncertainty at the aft-most CG: the method's "
+             "error and the design's tolerances, root-sum-square. The worst case, the lowest "
+             "of their lower edges, is %s; the verdict used the %s margin.",
+             p->desc, at, b.nominal ? "nominal" : "worst-case");
+    p->desc = desc;
+    p->band_legend = b.nominal ? nominal : worst;
 }
 
 /* The extended method's points with its tolerance band (when every bound
@@ -264,14 +389,18 @@ bool aerod_render_plot(const aerod_analysis *a, aerod_image img, aerod_outbuf *o
 {
     bool alpha = img == AEROD_IMAGE_ALPHA_CN || img == AEROD_IMAGE_ALPHA_CP;
     size_t n = alpha ? a->n_alpha : a->n_mach;
-    double *col = aerod_malloc(sizeof *col * N_COLS * (n ? n : 1));
+    size_t room = n > 2 ? n : 2; /* a column's: Barrowman's strip has two ends */
+    double *col = aerod_malloc(sizeof *col * N_COLS * room);
     if (!col) {
         out->failed = out->no_memory = true;
         return false;
     }
-    double *x = col + COL_X * n, *ya = col + COL_A * n, *lo = col + COL_A_LO * n,
-           *hi = col + COL_A_HI * n, *yb = col + COL_B * n, *yc = col + COL_C * n;
-    char ylabel[96], title[AEROD_MAX_NAME + 128];
+    double *x = col + COL_X * room, *ya = col + COL_A * room, *lo = col + COL_A_LO * room,
+           *hi = col + COL_A_HI * room, *yb = col + COL_B * room, *yc = col + COL_C * room;
+    double *const bands[] = {
+        col + COL_BAND_X * room, lo, hi, col + COL_BAR_X * room, col + COL_B_LO * room,
+        col + COL_B_HI * room};
+    char ylabel[96], title[AEROD_MAX_NAME + 128], desc[512];
     const char *len_unit = a->unit->name;
     plot p = {0};
     p.n = n;
@@ -339,6 +468,7 @@ bool aerod_render_plot(const aerod_analysis *a, aerod_image img, aerod_outbuf *o
             add(&p, "extended-burnout", "Extended, burnout", BURN_COLOR, yc, true);
         if (a->barrowman.margin.valid)
             add(&p, "barrowman", "Barrowman, launch", BAR_COLOR, yb, false);
+        margin_bands(a, &p, bands, desc, sizeof desc);
         break;
     case AEROD_IMAGE_CD:
         snprintf(title, sizeof title, "Drag coefficient vs Mach: %s", name);

@@ -33,6 +33,15 @@ bool aerod_image_available(const aerod_analysis *a, aerod_image i)
     return false;
 }
 
+bool aerod_render_band(const aerod_analysis *a, aerod_band *out)
+{
+    *out = (aerod_band){0};
+    if (!a->has_unc || a->n_unc == 0)
+        return false;
+    *out = (aerod_band){a->unc, a->n_unc, &a->unc_summary, a->p.c.limits.nominal_margin};
+    return true;
+}
+
 bool aerod_render_image(const aerod_analysis *a, aerod_image i, aerod_outbuf *out)
 {
     if (!aerod_image_available(a, i))

@@ -43,7 +43,23 @@ bool aerod_render_image(const aerod_analysis *a, aerod_image i, aerod_outbuf *ou
  * false when an image could not be drawn. */
 bool aerod_write_render(jw *w, const aerod_analysis *a);
 
-/* Internal to render/: one function per drawing. */
+/* The margins' uncertainty the drawings band (docs/uncertainty.md): its
+ * points, Barrowman's first, then one per Mach of the envelope (the sweep
+ * up to the peak Mach), in the sweep's order; which margin the verdict
+ * used. */
+typedef struct {
+    const aero_unc_point *points;
+    size_t n;
+    const aero_uncertainty_summary *summary;
+    bool nominal;
+} aerod_band;
+
+/* Internal to render/: the band of the analysis (false: none, as without a
+ * CG), and one function per drawing. */
+bool aerod_render_band(const aerod_analysis *a, aerod_band *out);
+/* "0.72 cal (extended, Mach 0.9; band 0.68 cal)": the worst case, rounded
+ * as the captions round margins. */
+void aerod_band_worst_text(const aerod_band *b, char *buf, size_t cap);
 bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out);
 bool aerod_render_plot(const aerod_analysis *a, aerod_image i, aerod_outbuf *out);
 

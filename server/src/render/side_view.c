@@ -1,7 +1,9 @@
 /* The side view to scale: the body outline from the geometry (the nose
  * profile, tubes, transitions of any shape), a fin of each set above and
  * below, a scale bar, and the marks: CG at launch and at burnout, the
- * Barrowman CP and the extended method's CP at the sweep's lowest Mach.
+ * Barrowman CP and the extended method's CP at the sweep's lowest Mach,
+ * each CP shaded by the margin's uncertainty in length (when the analysis
+ * has it), which a second caption line states.
  *
  * Scale: x_svg = AEROD_SIDE_MARGIN + x * k, with k = (AEROD_SIDE_WIDTH - 2
  * AEROD_SIDE_MARGIN) / length user units per metre, x from the nose tip;
@@ -20,6 +22,7 @@
 #define ELLIPSE_SAMPLES 32
 #define TOP 70.0      /* room for the marks' labels, a row each */
 #define BOTTOM 70.0   /* room for the scale bar and the caption */
+#define CAPTION_LINE 18.0  /* each of the band's two lines under the caption */
 
 typedef struct {
     svg *s;
@@ -166,6 +169,25 @@ static void draw_mark(const frame *f, const char *id, const char *cls, const cha
     svg_text(f->s, x, 14 + 14 * row, cls, "middle", label);
 }
 
+/* The band around a CP mark: the margin's combined band (method error and
+ * tolerances, CG's included) in length, where the CP may sit relative to
+ * the nominal CG; full height, behind the marks. */
+static void draw_band(const frame *f, const aerod_analysis *a, const char *id, const char *fill,
+                      const aero_unc_point *pt, double half_height)
+{
+    double h = pt->band * a->p.geometry.reference_diameter;
+    svg_raw(f->s, "<rect class=\"band\" fill-opacity=\"0.18\"");
+    svg_attr(f->s, "id", id);
+    svg_attr(f->s, "fill", fill);
+    svg_data(f->s, "data-x-m", pt->cp);
+    svg_data(f->s, "data-band-m", h);
+    svg_px(f->s, "x", X(f, pt->cp - h));
+    svg_px(f->s, "y", f->axis - half_height);
+    svg_px(f->s, "width", 2 * h * f->k);
+    svg_px(f->s, "height", 2 * half_height);
+    svg_raw(f->s, "/>\n");
+}
+
 /* A round length in the request's unit of about a fifth of the vehicle. */
 static double scale_bar_units(double length_shown)
 {
@@ -234,6 +256,27 @@ static void draw_caption(const frame *f, const aerod_analysis *a, size_t lo, dou
     svg_raw(f->s, "</text>\n");
 }
 
+/* The caption's band lines: the worst case and the verdict's margin, then
+ * what the shading is. */
+static void draw_band_caption(const frame *f, const aerod_band *b, double y)
+{
+    char buf[200], at[96];
+    aerod_band_worst_text(b, at, sizeof at);
+    snprintf(buf, sizeof buf, "Worst case %s; the verdict used the %s margin", at,
+             b->nominal ? "nominal" : "worst-case");
+    svg_raw(f->s, "<text id=\"caption-band\"");
+    svg_px(f->s, "x", f->x0);
+    svg_px(f->s, "y", y);
+    svg_data(f->s, "data-worst-case-calibers", b->summary->worst_min);
+    svg_data(f->s, "data-band-calibers", b->summary->band_at_worst);
+    svg_raw(f->s, ">");
+    svg_escaped(f->s, buf);
+    svg_raw(f->s, "</text>\n");
+    svg_text(f->s, f->x0, y + CAPTION_LINE, NULL, NULL,
+             "Shaded at each CP: the band in length (method error and the design's tolerances, "
+             "root-sum-square)");
+}
+
 bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
 {
     const aero_vehicle *v = &a->p.c.vehicle;
@@ -243,17 +286,22 @@ bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
     for (size_t i = 0; i < v->n_fin_sets; ++i)
         reach = fmax(reach, g->fin_sets[i].body_radius + v->fin_sets[i].span);
     double half = reach * k + 10;
-    double height = TOP + 2 * half + BOTTOM;
+    aerod_band band;
+    bool banded = aerod_render_band(a, &band) && a->n_mach > 0;
+    double height = TOP + 2 * half + BOTTOM + (banded ? 2 * CAPTION_LINE : 0);
     svg s;
     svg_init(&s, out);
     frame f = {&s, k, AEROD_SIDE_MARGIN, TOP + half};
-    char title[AEROD_MAX_NAME + 32], desc[256], len[SVG_NUMBER_MAX];
+    char title[AEROD_MAX_NAME + 32], desc[400], len[SVG_NUMBER_MAX];
     snprintf(title, sizeof title, "Side view%s%s", a->name[0] ? ": " : "", a->name);
     svg_number(aerod_len(a, g->length), len);
     snprintf(desc, sizeof desc,
              "The vehicle to scale, %s %s long, nose tip at the left; a fin of each set above "
-             "and below; marks at the CG and the centres of pressure.",
-             len, a->unit->name);
+             "and below; marks at the CG and the centres of pressure%s.",
+             len, a->unit->name,
+             banded ? ", each centre of pressure shaded by the static margin's uncertainty in "
+                      "length (method error and tolerances, root-sum-square)"
+                    : "");
     svg_begin(&s, "side_view", AEROD_SIDE_WIDTH, height, title, desc);
     svg_raw(&s, "<g id=\"vehicle\"");
     svg_data(&s, "data-scale", k);
@@ -269,6 +317,13 @@ bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
     svg_raw(&s, "</g>\n");
     size_t lo = aerod_lowest_mach(a);
     svg_raw(&s, "<g id=\"marks\">\n");
+    for (size_t i = 0; banded && i < band.n; ++i) {
+        const aero_unc_point *pt = &band.points[i];
+        if (pt->method == AERO_METHOD_BARROWMAN)
+            draw_band(&f, a, "cp-barrowman-band", "#cf222e", pt, half);
+        else if (pt->mach == a->mach[lo].mach)
+            draw_band(&f, a, "cp-extended-band", "#8250df", pt, half);
+    }
     int row = 0;
     if (v->mass.has_cg)
         draw_mark(&f, "cg-launch", "cg", "CG", v->mass.cg, half, row++);
@@ -282,9 +337,12 @@ bool aerod_render_side_view(const aerod_analysis *a, aerod_outbuf *out)
         draw_mark(&f, "cp-extended", "cp-extended", label, a->mach[lo].cp, half, row);
     }
     svg_raw(&s, "</g>\n");
-    draw_scale_bar(&f, a, height - BOTTOM + 30);
+    double bottom = height - (banded ? 2 * CAPTION_LINE : 0);
+    draw_scale_bar(&f, a, bottom - BOTTOM + 30);
     if (a->n_mach > 0)
-        draw_caption(&f, a, lo, height - 12);
+        draw_caption(&f, a, lo, bottom - 12);
+    if (banded)
+        draw_band_caption(&f, &band, bottom - 12 + CAPTION_LINE);
     svg_end(&s);
     return svg_ok(&s);
 }
