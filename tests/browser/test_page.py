@@ -110,6 +110,128 @@ def check_plots(b, reply):
         assert got == machs, (plot, series, got, machs)
 
 
+def linear_map(ticks):
+    """The axis's scale from its first and last tick: value -> user units."""
+    (v0, p0), (v1, p1) = ticks[0], ticks[-1]
+    return lambda v: p0 + (v - v0) * (p1 - p0) / (v1 - v0)
+
+
+def near(vertices, x, y, tol):
+    return any(abs(vx - x) <= tol and abs(vy - y) <= tol for vx, vy in vertices)
+
+
+def check_headline(b, st):
+    """The worst-case margin beside the nominal one, the band, and which
+    one the verdict used, as the reply gives them."""
+    got = b.evaluate("""(() => {
+        const v = (id) => { const e = document.getElementById('value-' + id);
+            return e && [e.textContent, Number(e.dataset.value), e.previousElementSibling.textContent]; };
+        const note = document.getElementById('band-note');
+        return {nominal: v('margin'), worst: v('margin-worst'), band: v('margin-band'),
+                verdict: document.getElementById('verdict-text').textContent,
+                note: note.hidden ? null : note.textContent};
+    })()""")
+    nominal, worst, band = (st["min_static_margin_calibers"], st["worst_case_margin_calibers"],
+                            st["band_calibers"])
+    assert got["nominal"][:2] == ["%.2f cal" % nominal, nominal], (got, nominal)
+    assert got["worst"][:2] == ["%.2f cal" % worst, worst], (got, worst)
+    assert got["band"][:2] == ["\u00b1%.2f cal" % band, band], (got, band)
+    used, other = ("worst", "nominal") if st["verdict_margin"] == "worst_case" else ("nominal", "worst")
+    assert got[used][2].endswith("(the verdict's)") and "verdict" not in got[other][2], got
+    assert ("worst-case static margin %.2f cal" % worst) in got["verdict"], got["verdict"]
+    assert ("nominal %.2f cal" % nominal) in got["verdict"], got["verdict"]
+    word = "worst-case" if used == "worst" else "nominal"
+    assert ("The verdict used the %s margin" % word) in got["verdict"], got["verdict"]
+    assert got["note"] and "root-sum-square" in got["note"] and word in got["note"], got["note"]
+
+
+def check_bands(b, reply):
+    """The uncertainty drawn, at the reply's numbers. Side view: each CP's
+    band spans cp -+ band_calibers x reference diameter, to docs/render.md's
+    scale (x = 40 + x_from_tip * 880 / length) taken to the screen, within a
+    pixel. Margin plot: at each Mach the band runs from margin - band to
+    margin + band (Barrowman's, Mach 0, a strip across the plot), mapped
+    through the scale the plot's own tick labels give, within 0.05 units."""
+    st = reply["stability"]
+    pts = st["uncertainty"]["points"]
+    check_headline(b, st)
+    length, d = reply["vehicle"]["length"], reply["vehicle"]["reference_diameter"]
+    lowest = min(reply["extended"]["mach"])
+    marks = {"cp-barrowman-band": pts["method"].index("barrowman"),
+             "cp-extended-band": next(i for i, (m, mach) in enumerate(zip(pts["method"], pts["mach"]))
+                                      if m == "extended" and mach == lowest)}
+    for mark, i in marks.items():
+        got = b.evaluate("""(() => {
+            const r = document.querySelector('#side-view #%s');
+            const m = r.ownerSVGElement.getScreenCTM(), box = r.getBoundingClientRect();
+            return {left: box.left, right: box.right, a: m.a, e: m.e};
+        })()""" % mark)
+        half = pts["band_calibers"][i] * d
+        for edge, station in (("left", pts["cp"][i] - half), ("right", pts["cp"][i] + half)):
+            want = got["a"] * (40 + station * 880 / length) + got["e"]
+            assert abs(got[edge] - want) <= 1.0, (mark, edge, got, want)
+    plot = b.evaluate("""(() => {
+        const svg = document.querySelector('#plot-margin svg');
+        const ticks = (cls, attr) => [...svg.querySelectorAll('text.' + cls)]
+            .map(t => [Number(t.textContent), Number(t.previousElementSibling.getAttribute(attr))]);
+        const poly = (id) => { const e = svg.querySelector('[id=' + id + ']');
+            return e && e.getAttribute('points').split(' ').map(p => p.split(',').map(Number)); };
+        return {x: ticks('x-tick', 'x1'), y: ticks('y-tick', 'y1'), ext: poly('margin-band-extended'),
+                bar: poly('margin-band-barrowman'), legend: svg.querySelector('[id=margin-legend]').textContent,
+                desc: svg.querySelector('desc').textContent};
+    })()""")
+    mx, my = linear_map(plot["x"]), linear_map(plot["y"])
+    for i, (m, mach) in enumerate(zip(pts["method"], pts["mach"])):
+        top = pts["margin_calibers"][i] + pts["band_calibers"][i]
+        bottom = pts["margin_calibers"][i] - pts["band_calibers"][i]
+        if m == "extended":
+            for edge in (top, bottom):
+                assert near(plot["ext"], mx(mach), my(edge), 0.05), (mach, edge, mx(mach), my(edge), plot["ext"])
+        else:  # a strip from the first Mach to the last
+            for x in (mx(min(reply["extended"]["mach"])), mx(max(reply["extended"]["mach"]))):
+                for edge in (top, bottom):
+                    assert near(plot["bar"], x, my(edge), 0.05), (edge, x, my(edge), plot["bar"])
+    if 0.3 in pts["mach"]:  # the worked example, printed
+        i = pts["mach"].index(0.3)
+        print("band at Mach 0.3: margin %g + band %g = %g cal -> y %.2f (ticks %s)" % (
+            pts["margin_calibers"][i], pts["band_calibers"][i],
+            pts["margin_calibers"][i] + pts["band_calibers"][i],
+            my(pts["margin_calibers"][i] + pts["band_calibers"][i]), plot["y"]))
+    verdict = "Verdict: worst case" if st["verdict_margin"] == "worst_case" else "Verdict: nominal"
+    assert verdict in plot["legend"] and "RSS" in plot["legend"], plot["legend"]
+    assert "root-sum-square" in plot["desc"] and ("%.2f cal" % st["worst_case_margin_calibers"]) in plot["desc"], plot["desc"]
+
+
+def check_no_band(b, port, doc):
+    """Without a CG: no margin, so no band anywhere and no worst case shown."""
+    bare = copy.deepcopy(doc)
+    for key in ("cg", "cg_burnout"):
+        bare["vehicle"]["mass"].pop(key, None)
+    code, reply = api(port, "/v1/analyze", bare)
+    assert code == 200 and "uncertainty" not in reply.get("stability", {}), reply.get("stability")
+    enter_vehicle(b, bare)
+    check_numbers(b, reply)
+    got = b.evaluate("""[document.querySelectorAll('#side-view .band, #side-view [id=caption-band]').length,
+        document.querySelector('#plot-margin') === null, document.getElementById('value-margin-worst') === null,
+        document.getElementById('band-note').hidden]""")
+    assert got == [0, True, True, True], got
+
+
+def check_nominal(b, port, doc):
+    """flight.verdict_margin "nominal", with tolerances on the CG and the
+    fin span (so the band holds the design's part too): the page says the
+    verdict used the nominal margin, and the plot's legend too."""
+    nominal = copy.deepcopy(doc)
+    nominal.setdefault("flight", {})["verdict_margin"] = "nominal"
+    nominal["vehicle"]["tolerances"] = {"cg": 5, "fin_span": 2}
+    code, reply = api(port, "/v1/analyze", nominal)
+    assert code == 200 and reply["stability"]["verdict_margin"] == "nominal", reply["stability"]
+    assert min(reply["stability"]["uncertainty"]["points"]["input_band_calibers"]) > 0, reply["stability"]
+    enter_vehicle(b, nominal)
+    check_numbers(b, reply)
+    check_bands(b, reply)
+
+
 def check_bad_field(b, port, doc):
     """A negative span: the API's message appears at the span's field."""
     bad = copy.deepcopy(doc)
@@ -254,6 +376,10 @@ def test_page(binary, source, artefacts, chromium):
         check_numbers(b, reply)
         check_marks(b, reply)
         check_plots(b, reply)
+        check_bands(b, reply)
+        check_no_band(b, d.port, known)
+        check_nominal(b, d.port, known)
+        enter_vehicle(b, known)
         check_labels(b)
         check_links(b, reply)
         check_form_edit(b, d.port, known)
