@@ -217,6 +217,28 @@ def check_no_band(b, port, doc):
     assert got == [0, True, True, True], got
 
 
+def check_old_reply(b, reply):
+    """A reply with a CG but none of the uncertainty's fields (a daemon from
+    before them), shown by the page's own Results: the figures as before,
+    no worst case, no band note, and no error."""
+    old = copy.deepcopy(reply)
+    for key in ("worst_case_margin_calibers", "worst_case_at_mach", "worst_case_method",
+                "band_calibers", "verdict_margin", "uncertainty"):
+        old["stability"].pop(key)
+    got = b.evaluate("""(async () => {
+        const { Results } = await import('/results.js');
+        new Results(document.getElementById('results'), () => {}).show(%s);
+        const m = document.getElementById('value-margin');
+        return [m.previousElementSibling.textContent, Number(m.dataset.value),
+                document.getElementById('value-margin-worst') === null,
+                document.getElementById('band-note').hidden,
+                document.getElementById('verdict-text').textContent];
+    })()""" % json.dumps(old))
+    want = old["stability"]["min_static_margin_calibers"]
+    assert got[:4] == ["Static margin (the verdict's)", want, True, True], got
+    assert "worst" not in got[4] and ("static margin %.2f cal" % want) in got[4], got
+
+
 def check_nominal(b, port, doc):
     """flight.verdict_margin "nominal", with tolerances on the CG and the
     fin span (so the band holds the design's part too): the page says the
@@ -377,6 +399,7 @@ def test_page(binary, source, artefacts, chromium):
         check_marks(b, reply)
         check_plots(b, reply)
         check_bands(b, reply)
+        check_old_reply(b, reply)
         check_no_band(b, d.port, known)
         check_nominal(b, d.port, known)
         enter_vehicle(b, known)
