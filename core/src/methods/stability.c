@@ -653,8 +653,7 @@ aero_status aero_stability_analyze_uncertain(const aero_stability_input *in,
 {
     if ((u && !points) || !in || !out || !in->prepared || !in->barrowman || !in->setup ||
         (in->n_mach && !in->mach) || (in->n_alpha && !in->alpha) ||
-        in->n_alpha > AERO_STAB_MAX_ALPHA ||
-        !limits_ok(&in->prepared->c.limits) ||
+        in->n_alpha > AERO_STAB_MAX_ALPHA || !limits_ok(&in->prepared->c.limits) ||
         in->prepared->c.flight.n_cg_positions > AERO_MAX_CG_POSITIONS)
         return AERO_E_ARG;
     const aero_flight *fl = &in->prepared->c.flight;

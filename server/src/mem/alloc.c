@@ -122,11 +122,9 @@ typedef struct arena_block {
     max_align_t data[];
 } arena_block;
 
-static _Thread_local struct {
-    arena_block *head;
-    size_t next_cap;
-    bool on;
-} arena;
+static _Thread_local arena_block *arena_head;   /* the newest block */
+static _Thread_local size_t arena_next_cap;       /* the size of the next block */
+static _Thread_local bool arena_on;
 
 /* A node is 64 bytes and a key or string a few more: about 16 bytes of tree
  * per byte of JSON; later blocks double. */
@@ -140,24 +138,24 @@ void aerod_json_arena_begin(size_t text_len)
     size_t cap = ARENA_FIRST_MAX;
     if (text_len < (ARENA_FIRST_MAX - ARENA_FIRST_MIN) / ARENA_BYTES_PER_BYTE)
         cap = ARENA_FIRST_MIN + ARENA_BYTES_PER_BYTE * text_len;
-    arena.head = NULL;
-    arena.next_cap = cap;
-    arena.on = true;
+    arena_head = NULL;
+    arena_next_cap = cap;
+    arena_on = true;
 }
 
 void aerod_json_arena_end(void)
 {
-    while (arena.head) {
-        arena_block *next = arena.head->next;
-        aerod_free(arena.head);
-        arena.head = next;
+    while (arena_head) {
+        arena_block *next = arena_head->next;
+        aerod_free(arena_head);
+        arena_head = next;
     }
-    arena.on = false;
+    arena_on = false;
 }
 
 static arena_block *arena_grow(size_t need)
 {
-    size_t cap = arena.next_cap;
+    size_t cap = arena_next_cap;
     while (cap < need && cap <= (size_t)-1 / 4)
         cap *= 2;
     if (cap < need || cap > (size_t)-1 - sizeof(arena_block))
@@ -165,22 +163,22 @@ static arena_block *arena_grow(size_t need)
     arena_block *b = aerod_malloc(sizeof *b + cap);
     if (!b)
         return NULL;
-    b->next = arena.head;
+    b->next = arena_head;
     b->used = 0;
     b->cap = cap;
-    arena.head = b;
-    arena.next_cap = cap <= (size_t)-1 / 4 ? 2 * cap : cap;
+    arena_head = b;
+    arena_next_cap = cap <= (size_t)-1 / 4 ? 2 * cap : cap;
     return b;
 }
 
 static void *json_malloc(size_t n)
 {
-    if (!arena.on)
+    if (!arena_on)
         return aerod_malloc(n);
     if (n > (size_t)-1 - ARENA_ALIGN)
         return NULL;
     size_t need = (n + ARENA_ALIGN - 1) / ARENA_ALIGN * ARENA_ALIGN;
-    arena_block *b = arena.head;
+    arena_block *b = arena_head;
     if ((!b || b->cap - b->used < need) && !(b = arena_grow(need)))
         return NULL;
     void *p = (char *)b->data + b->used;
@@ -190,7 +188,7 @@ static void *json_malloc(size_t n)
 
 static bool in_arena(const void *p)
 {
-    for (const arena_block *b = arena.head; b; b = b->next) {
+    for (const arena_block *b = arena_head; b; b = b->next) {
         const char *lo = (const char *)b->data;
         if ((const char *)p >= lo && (const char *)p < lo + b->cap)
             return true;
@@ -201,7 +199,7 @@ static bool in_arena(const void *p)
 /* The arena's blocks are freed whole, at its end. */
 static void json_free(void *p)
 {
-    if (!arena.on || !in_arena(p))
+    if (!arena_on || !in_arena(p))
         aerod_free(p);
 }
 
