@@ -61,26 +61,36 @@ static void column(jw *w, const aerod_analysis *a, const char *key, col c)
     jw_array_end(w);
 }
 
+static const char *method_of(const aero_unc_point *u) { return aerod_method_name(u->method); }
+
+static const char *source_of(const aero_unc_point *u)
+{
+    return aero_unc_source_name(u->method_source);
+}
+
+/* A column of names, one per point. */
+static void names(jw *w, const aerod_analysis *a, const char *key,
+                  const char *(*name)(const aero_unc_point *u))
+{
+    jw_key(w, key);
+    jw_array(w);
+    for (size_t k = 0; k < a->n_unc; ++k)
+        jw_string(w, name(&a->unc[k]));
+    jw_array_end(w);
+}
+
 static void write_points(jw *w, const aerod_analysis *a)
 {
     jw_key(w, "points");
     jw_object(w);
-    jw_key(w, "method");
-    jw_array(w);
-    for (size_t k = 0; k < a->n_unc; ++k)
-        jw_string(w, aerod_method_name(a->unc[k].method));
-    jw_array_end(w);
+    names(w, a, "method", method_of);
     column(w, a, "mach", COL_MACH);
     column(w, a, "cp", COL_CP);
     column(w, a, "margin_calibers", COL_MARGIN);
     column(w, a, "worst_case_calibers", COL_WORST);
     column(w, a, "band_calibers", COL_BAND);
     column(w, a, "method_band_calibers", COL_METHOD_BAND);
-    jw_key(w, "method_band_source");
-    jw_array(w);
-    for (size_t k = 0; k < a->n_unc; ++k)
-        jw_string(w, aero_unc_source_name(a->unc[k].method_source));
-    jw_array_end(w);
+    names(w, a, "method_band_source", source_of);
     column(w, a, "input_band_calibers", COL_INPUT_BAND);
     jw_object_end(w);
 }
