@@ -51,13 +51,18 @@ def wait_analysed(b, previous=None):
                    % (json.dumps(previous), READY), 20, "a new analysis")
 
 
-def status(b):
-    return b.evaluate("document.getElementById('status').textContent")
+def forget_status(b):
+    """Replaces the status line with a marker before an edit, so the wait
+    sees the next analysis even when its line reads as the last one did
+    (same vehicle, same milliseconds)."""
+    marker = "(waiting for the test's next analysis)"
+    b.evaluate("document.getElementById('status').textContent = %s" % json.dumps(marker))
+    return marker
 
 
 def enter_vehicle(b, doc):
     """Types the request into the JSON view, as a user pasting it would."""
-    before = status(b)
+    before = forget_status(b)
     b.evaluate("document.getElementById('json-view').open = true")
     b.type_into("json", json.dumps(doc, indent=2))
     wait_analysed(b, before)
@@ -269,7 +274,7 @@ def check_bad_field(b, port, doc):
     invalid = b.evaluate("document.getElementById('f:/vehicle/fin_sets/0/span')"
                          ".getAttribute('aria-invalid')")
     assert invalid == "true", invalid
-    before = status(b)
+    before = forget_status(b)
     b.type_into("f:/vehicle/fin_sets/0/span", str(doc["vehicle"]["fin_sets"][0]["span"]))
     wait_analysed(b, before)
     assert b.evaluate("document.querySelectorAll('[aria-invalid]').length") == 0
@@ -296,7 +301,7 @@ def check_form_edit(b, port, doc):
     figures are the API's for the edited request."""
     edited = copy.deepcopy(doc)
     edited["vehicle"]["mass"]["cg"] = 160
-    before = status(b)
+    before = forget_status(b)
     b.type_into("f:/vehicle/mass/cg", "160")
     wait_analysed(b, before)
     view = json.loads(b.evaluate("document.getElementById('json').value"))
@@ -304,7 +309,7 @@ def check_form_edit(b, port, doc):
     code, reply = api(port, "/v1/analyze", edited)
     assert code == 200
     check_numbers(b, reply)
-    before = status(b)
+    before = forget_status(b)
     b.type_into("f:/vehicle/mass/cg", str(doc["vehicle"]["mass"]["cg"]))
     wait_analysed(b, before)
 
@@ -315,7 +320,7 @@ def check_import(b, port, design):
         r = harness.request(port, "POST", "/v1/import", f.read(), {"Content-Type": "application/xml"})
     assert r.status == 200, r.status
     imported = r.json()
-    before = status(b)
+    before = forget_status(b)
     b.choose_file("#load", design)
     b.wait_for("document.getElementById('import-note').textContent.startsWith('Imported')", 10,
                "the import note")
