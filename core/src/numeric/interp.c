@@ -23,16 +23,17 @@ static double clamp_to(const double *x, size_t n, double v, aeroi_clamp *c)
 
 /* The interval [x[i], x[i+1]] holding v (x[0] <= v <= x[n-1]) and v's
  * fraction t of it. A breakpoint starts its interval (t = 0), the last one
- * ends the last interval (t = 1), so breakpoints come back exactly. */
+ * ends the last interval (t = 1), so breakpoints come back exactly. The
+ * search halves the candidates [lo, lo + len) without a branch on the data
+ * (a conditional move): a table's lookups land anywhere along it, so a
+ * branching search mispredicts about half its steps. */
 static size_t locate(const double *x, size_t n, double v, double *t)
 {
-    size_t lo = 0, hi = n - 1;   /* x[lo] <= v <= x[hi] */
-    while (hi - lo > 1) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (x[mid] <= v)
-            lo = mid;
-        else
-            hi = mid;
+    size_t lo = 0, len = n - 1;   /* i = the last of 0 .. n-2 with x[i] <= v */
+    while (len > 1) {
+        size_t half = len / 2;
+        lo = x[lo + half] <= v ? lo + half : lo;
+        len -= half;
     }
     *t = (v - x[lo]) / (x[lo + 1] - x[lo]);
     return lo;
