@@ -182,19 +182,42 @@ static uint64_t scaled(double a, int shift)
     return round_half_up(shift >= 0 ? a * P10[shift] : a / P10[-shift]);
 }
 
-/* The JW_DIGITS (6) significant digits of m, 100000 <= m <= 999999, two
- * at a time. */
-static void six_digits(uint64_t m, char *d)
+/* The two characters of 0 <= k <= 99, the first in the low byte. */
+static uint64_t pair(uint64_t k)
 {
     static const char pairs[] = "00010203040506070809101112131415161718192021222324"
                                 "25262728293031323334353637383940414243444546474849"
                                 "50515253545556575859606162636465666768697071727374"
                                 "75767778798081828384858687888990919293949596979899";
-    uint64_t low = m % 10000;
-    memcpy(d, pairs + 2 * (m / 10000), 2);
-    memcpy(d + 2, pairs + 2 * (low / 100), 2);
-    memcpy(d + 4, pairs + 2 * (low % 100), 2);
+    uint16_t two;
+    memcpy(&two, pairs + 2 * k, 2);
+    return two;
 }
+
+/* The JW_DIGITS (6) significant digits of m, 100000 <= m <= 999999, as
+ * characters in the low six bytes of a word, the first in the lowest byte.
+ * In a register, not in a buffer: the placing below reads them back at a
+ * varying offset, and a load that spans two earlier stores cannot be
+ * forwarded from them (it waited for them to reach the cache: a third of
+ * the formatting time in perf). */
+static uint64_t six_digits(uint64_t m)
+{
+    uint64_t low = m % 10000;
+    return pair(m / 10000) | pair(low / 100) << 16 | pair(low % 100) << 32;
+}
+
+/* The words above hold characters lowest byte first, as a little-endian
+ * machine (every Debian architecture aerod is built for) loads and stores
+ * them whole. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "jw.c's number placing assumes a little-endian machine"
+#endif
+
+/* The eight bytes of w at p, the lowest first: one store. */
+static void store8(char *p, uint64_t w) { memcpy(p, &w, sizeof w); }
+
+/* The character at place i (0 the first) of six_digits' word. */
+static char digit_at(uint64_t d, int i) { return (char)(d >> (8 * i)); }
 
 /* JW_DIGITS significant digits in plain decimal notation for 1e-4 <= |v| <
  * 1e15, without printf or libm: number formatting dominates the cost of a
@@ -202,7 +225,7 @@ static void six_digits(uint64_t m, char *d)
  * scheme ("Printing floating-point numbers quickly and accurately with
  * integers", PLDI 2010) cut to a fixed count: the decimal exponent from the
  * binary one, one scaling by an exact power of ten, an integer rounding.
- * Every copy has a fixed size (buf has JW_NUMBER_MAX bytes; what lies past
+ * Every store has a fixed size (buf has JW_NUMBER_MAX bytes; what lies past
  * the length returned is scratch). Returns the length, or 0 outside that
  * range. */
 static size_t format_fixed(double v, char *buf)
@@ -217,28 +240,26 @@ static size_t format_fixed(double v, char *buf)
         shift--;
         m = scaled(a, shift);
     }
-    char d[2 * JW_DIGITS] = {0};
-    six_digits(m, d);
+    uint64_t d = six_digits(m);
     char *o = buf + (v < 0);
     buf[0] = '-';
+    store8(o, d);
     if (shift <= 0) {   /* an integer: the digits, then up to 10 zeros */
-        memcpy(o, d, JW_DIGITS);
         memset(o + JW_DIGITS, '0', 10);
         return (size_t)(o - buf) + JW_DIGITS + (size_t)-shift;
     }
     int keep = JW_DIGITS;   /* no trailing zeros, and no bare point */
-    while (d[keep - 1] == '0')
+    while (digit_at(d, keep - 1) == '0')
         keep--;
     int int_digits = JW_DIGITS - shift;   /* <= 0 means "0.00ddd", down to -3 */
     if (int_digits <= 0) {
         memcpy(o, "0.000", 5);
         o += 2 - int_digits;
-        memcpy(o, d, JW_DIGITS);
+        store8(o, d);
         return (size_t)(o - buf) + (size_t)keep;
     }
-    memcpy(o, d, JW_DIGITS);
     o[int_digits] = '.';
-    memcpy(o + int_digits + 1, d + int_digits, JW_DIGITS);
+    store8(o + int_digits + 1, d >> (8 * int_digits));
     return (size_t)(o - buf) + (size_t)(keep > int_digits ? keep + 1 : int_digits);
 }
 
