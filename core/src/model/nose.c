@@ -200,14 +200,16 @@ static void series_shallow(double w, const void *ctx, double *out)
     out[0] = 2.0 * AERO_PI * r * hypot(p->L * xi, p->n * r);
 }
 
-/* Panels of 16-point Gauss-Legendre: the Haack integrands in u are analytic
- * and 2 panels already reach rounding (1e-14 against a 2^24-frustum chain);
- * 4 are what the planform always had. The power series' are analytic in
+/* Panels of 16-point Gauss-Legendre: the Haack integrands in u are analytic.
+ * Against 16 panels, over fineness 0.5 to 30 and C = 0, 1/3 and 0.6, 3
+ * panels give every moment and the lateral area within 6e-16; 2 leave
+ * 3e-13 on the stubbiest nose with C = 0.6; the 4 used before cost a third
+ * more, in every preparation. The power series' are analytic in
  * their variables, but as n -> 0 the profile turns into a disc and a
  * cylinder joined by a corner of radius ~ n R: 8 panels hold it to 1e-11
  * at n = 0.01 and 2e-6 at n = 0.001, the validation's smallest (the 1000
  * frustums before: 1e-4 and 6e-4). */
-enum { HAACK_PANELS = 4, SERIES_PANELS = 8 };
+enum { HAACK_PANELS = 3, SERIES_PANELS = 8 };
 
 static double series_lateral(double L, double R, double n)
 {
