@@ -171,7 +171,10 @@ static void haack_du(double u, const void *ctx, double *out)
     double r_drdth = R * R * s * s * (2.0 + 3.0 * C * c) / (2.0 * AERO_PI);
     out[0] = r_du;
     out[1] = r_du * x;
-    out[2] = 2.0 * AERO_PI * hypot(0.5 * r * n->length * s, r_drdth) * 2.0 * u;
+    /* sqrt, not hypot: both legs are products of lengths the validation
+     * bounds, far from overflow, and hypot's scaling is a third of the cost */
+    double a = 0.5 * r * n->length * s;
+    out[2] = 2.0 * AERO_PI * sqrt(a * a + r_drdth * r_drdth) * 2.0 * u;
 }
 
 /* The power series' lateral area, r = R xi^n (0 < n < 1), in two parts
