@@ -5,7 +5,7 @@
  * preparation, Barrowman, the extended method over both sweeps, the drag
  * build-up at every Mach (analyze only; `aerod check` skips it) and the
  * stability rules. The uncertainty adds the linear propagation of
- * Barrowman and of the extended method over the Mach sweep. */
+ * Barrowman and of the extended method over the envelope's Mach numbers. */
 #define _POSIX_C_SOURCE 199309L   /* clock_gettime */
 #include <math.h>
 #include <stdio.h>
@@ -76,10 +76,15 @@ static bool analyse(const aero_case *c, state *st, bool with_drag, bool with_unc
         return false;
     if (!with_uncertainty)
         return true;
+    /* the envelope: the sweep up to the peak Mach, as the server cuts it */
+    size_t n_env = 0;
+    while (n_env < k->n_mach &&
+           (!st->p.c.flight.has_peak_mach || st->mach[n_env].mach <= st->p.c.flight.peak_mach))
+        ++n_env;
     aero_uncertainty_input in = {.prepared = &st->p,
                                  .barrowman = &st->b,
                                  .mach = st->mach,
-                                 .n_mach = k->n_mach,
+                                 .n_mach = n_env,
                                  .threshold = st->r.rec.recommended};
     return aero_uncertainty_linear(&in, &st->w, st->pts, &st->sum) == AERO_OK;
 }
@@ -120,16 +125,23 @@ int main(int argc, char **argv)
     if (!st)
         return 1;
     double sink = 0.0;
-    for (int drag_too = 1; drag_too >= 0; --drag_too) {
-        double plain = HUGE_VAL, with = HUGE_VAL;
-        for (int r = 0; r < ROUNDS; ++r) {
-            plain = fmin(plain, per_run(&c, st, drag_too, false, n, &sink));
-            with = fmin(with, per_run(&c, st, drag_too, true, n, &sink));
+    /* The whole sweep as the envelope (no peak Mach: the costliest case),
+     * then a peak Mach of 0.8, a club rocket's, with 8 of the 20 points. */
+    for (int peak = 0; peak < 2; ++peak) {
+        c.flight.has_peak_mach = peak;
+        c.flight.peak_mach = 0.8;
+        for (int drag_too = 1; drag_too >= 0; --drag_too) {
+            double plain = HUGE_VAL, with = HUGE_VAL;
+            for (int r = 0; r < ROUNDS; ++r) {
+                plain = fmin(plain, per_run(&c, st, drag_too, false, n, &sink));
+                with = fmin(with, per_run(&c, st, drag_too, true, n, &sink));
+            }
+            printf("%s, envelope %s: plain %.1f us, with uncertainty %.1f us, ratio %.2f "
+                   "(least of %d rounds of %ld)\n",
+                   drag_too ? "analyze (with drag)" : "check (no drag)",
+                   peak ? "to peak Mach 0.8" : "the whole sweep", plain, with, with / plain,
+                   ROUNDS, n);
         }
-        printf("%s: plain %.1f us, with uncertainty %.1f us, ratio %.2f (least of %d rounds of "
-               "%ld)\n",
-               drag_too ? "analyze (with drag)" : "check (no drag)", plain, with, with / plain,
-               ROUNDS, n);
     }
     printf("(check %.4f)\n", sink / (double)n);
     free(st);
