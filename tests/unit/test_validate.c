@@ -569,6 +569,38 @@ static void tolerances_have_limits(void **state)
     assert_int_equal(prepare_with(&c, d, &n), AERO_OK);
 }
 
+/* aero_case_validate: the rules of aero_case_prepare without preparing,
+ * the case-level ones too (a CG aft of the 0.30 m vehicle is no vehicle
+ * rule), with the same problems reported. */
+static void validate_alone_is_prepare_s_rules(void **state)
+{
+    (void)state;
+    aero_case c = alpha3_case();
+    assert_int_equal(aero_case_validate(&c, NULL), AERO_OK);
+    c.vehicle.mass.has_cg = true;
+    c.vehicle.mass.cg = 0.31;
+    c.vehicle.fin_sets[0].span = -0.01;
+    aero_diag d[32], e[32];
+    size_t n_prepare;
+    aero_diags sink = aero_diags_over(e, 32);
+    assert_int_equal(prepare_with(&c, d, &n_prepare), AERO_E_INVALID);
+    assert_int_equal(aero_case_validate(&c, &sink), AERO_E_INVALID);
+    assert_int_equal(sink.n, n_prepare);
+    for (size_t i = 0; i < n_prepare; ++i) {
+        assert_int_equal(e[i].code, d[i].code);
+        assert_int_equal(e[i].at.part, d[i].at.part);
+        assert_int_equal(e[i].at.field, d[i].at.field);
+    }
+    assert_int_equal(e[0].at.part, AERO_PART_FIN_SET);
+    assert_int_equal(e[0].at.field, AERO_FIELD_SPAN);
+    c.vehicle.fin_sets[0].span = 0.05;
+    sink = aero_diags_over(e, 32);
+    assert_int_equal(aero_case_validate(&c, &sink), AERO_E_INVALID);
+    assert_int_equal(sink.n, 1);
+    assert_int_equal(e[0].at.field, AERO_FIELD_CG);
+    assert_int_equal(aero_case_validate(NULL, NULL), AERO_E_ARG);
+}
+
 /* Issue 14: a 10 m launch lug on the 24 mm Alpha III (CD 808) and 16 rail
  * buttons of 200 mm (CD 1698): longer than its body, 0.30 - 0.07 = 0.23 m,
  * the buttons in their row 16 x 0.2 = 3.2 m. */
@@ -739,6 +771,7 @@ int main(void)
         cmocka_unit_test(fins_within_reach_of_the_vehicle),
         cmocka_unit_test(fittings_along_the_body),
         cmocka_unit_test(tolerances_have_limits),
+        cmocka_unit_test(validate_alone_is_prepare_s_rules),
         cmocka_unit_test(proportionate_examples),
         cmocka_unit_test(roughness_against_the_diameter),
         cmocka_unit_test(launch_guides_against_the_body),

@@ -365,6 +365,12 @@ AERO_API void aero_case_defaults(aero_case *c);
  * AERO_OK, AERO_E_INVALID with the problems, AERO_E_ARG for NULL c or out. */
 AERO_API aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags *diags);
 
+/* The rules of aero_case_prepare alone, nothing prepared: for a caller
+ * asking whether a changed case is still valid. Each problem goes to diags
+ * (which may be NULL). Returns AERO_OK, AERO_E_INVALID with the problems,
+ * AERO_E_ARG for a NULL c. */
+AERO_API aero_status aero_case_validate(const aero_case *c, aero_diags *diags);
+
 /* The limits alone, for a caller that reports them together with its own
  * errors about a case it could read only in part (the rules need a whole
  * case). Returns the number of problems. */

@@ -485,6 +485,13 @@ static void drag_input(aero_prepared *p)
                                                         : AERO_DEFAULT_TRANSITION_RE;
 }
 
+aero_status aero_case_validate(const aero_case *c, aero_diags *diags)
+{
+    if (!c)
+        return AERO_E_ARG;
+    return validate(c, diags) ? AERO_E_INVALID : AERO_OK;
+}
+
 aero_status aero_case_prepare(const aero_case *c, aero_prepared *out, aero_diags *diags)
 {
     if (!c || !out)

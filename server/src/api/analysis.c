@@ -145,7 +145,7 @@ static bool feasible(const aerod_analysis *a, aero_unc_input i, double x, aero_u
         else if (i == AERO_UNC_ROOT_CHORD && !outline)
             f->root_chord += x;
     }
-    return aero_case_prepare(&w->c, &w->p, NULL) == AERO_OK;
+    return aero_case_validate(&w->c, NULL) == AERO_OK;
 }
 
 /* The perturbed analyses, in heap room (about 57 kB: not on a worker's
