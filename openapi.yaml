@@ -3089,9 +3089,10 @@ components:
           description: (CP - CG) / d; with vehicle.mass.cg only.
           $ref: '#/components/schemas/analyze-response_column'
         components:
-          description: Each component's C_N and CP vs angle of attack.
+          description: Each component's C_N and CP vs angle of attack. The body's four terms (forebody,
+            crossflow, the two viscous ones) always; two for each fin set (its own and its carry-over).
           type: array
-          minItems: 6
+          minItems: 4
           maxItems: 52
           items:
             type: object
@@ -3184,9 +3185,10 @@ components:
           type: number
         components:
           description: 'Each component''s contribution: the nose, each transition (the boat-tail named
-            boattail, the others transitions[i]), each fin set.'
+            boattail, the others transitions[i]), each fin set. A body with no fins (rule NO_FINS in a
+            check) has the nose''s alone.'
           type: array
-          minItems: 2
+          minItems: 1
           maxItems: 41
           items:
             $ref: '#/components/schemas/analyze-response_barrowman_component'
@@ -3455,16 +3457,17 @@ components:
               description: Inviscid static margin in calibres; with vehicle.mass.cg only.
               $ref: '#/components/schemas/analyze-response_column'
         components:
-          description: Each component's CN_alpha and CP vs Mach.
+          description: Each component's CN_alpha and CP vs Mach. The body's four terms (forebody, crossflow,
+            the two viscous ones) always; two for each fin set (its own and its carry-over).
           type: array
-          minItems: 6
+          minItems: 4
           maxItems: 52
           items:
             $ref: '#/components/schemas/analyze-response_extended_component'
         fin_models:
-          description: Which fin model each fin set got, and why.
+          description: Which fin model each fin set got, and why (empty for a body with no fins).
           type: array
-          minItems: 1
+          minItems: 0
           maxItems: 8
           items:
             $ref: '#/components/schemas/analyze-response_fin_model'
@@ -3974,9 +3977,9 @@ components:
           items:
             $ref: '#/components/schemas/geometry_body_component'
         fin_sets:
-          description: One entry per request fin set, in the same order.
+          description: One entry per request fin set, in the same order (empty for a body with no fins).
           type: array
-          minItems: 1
+          minItems: 0
           maxItems: 8
           items:
             $ref: '#/components/schemas/geometry_fin_set'

@@ -25,7 +25,7 @@ _DAEMONS = []
 # validated against its schema.
 _SCHEMAS = None
 ROUTE_SCHEMAS = {"/v1/analyze": "analyze-response.json",
-                 "/v1/validate": "validate-response.json",
+                 "/v1/validate": "validate-response.json", "/v1/check": "check-response.json",
                  "/v1/version": "version.json", "/healthz": "health.json", "/readyz": "ready.json",
                  "/v1/import": "request.json", "/v1/render": "render-response.json",
                  "/example.json": "request.json"}

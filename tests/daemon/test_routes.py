@@ -35,6 +35,29 @@ def test_analyze(ctx):
     ctx.schemas.validate("analyze-response.json", r.json())
 
 
+def test_every_example_on_every_route(ctx):
+    """Every example vehicle of the tests and of `aerod check`'s tests, sent
+    to analyze, validate and check, gets a reply of the route's schema
+    (request() checks each one): a body with no fins too, whose Barrowman
+    terms are its nose's alone and whose check fails."""
+    port = ctx.shared().port
+    folders = (ctx.data_dir, os.path.join(ctx.source_dir, "tests", "check", "data"))
+    answered = 0
+    for folder in folders:
+        for name in sorted(os.listdir(folder)):
+            if not name.endswith(".json"):
+                continue
+            with open(os.path.join(folder, name), "rb") as f:
+                body = f.read()
+            for route in ("/v1/analyze", "/v1/validate", "/v1/check"):
+                try:
+                    r = request(port, "POST", route, body, JSON)
+                except AssertionError as e:
+                    raise AssertionError("%s to %s: %s" % (name, route, e))
+                answered += r.status == 200
+    assert answered >= 60, answered
+
+
 def test_analyze_same_as_cli(ctx):
     """`aerod analyze FILE` prints the body of POST /v1/analyze, byte for byte
     (and a newline)."""
@@ -129,7 +152,8 @@ def test_log_escapes_path(ctx):
 
 def tests(ctx):
     return [(f.__name__, f) for f in (
-        test_healthz, test_version, test_analyze, test_analyze_same_as_cli, test_validate,
+        test_healthz, test_version, test_analyze, test_every_example_on_every_route,
+        test_analyze_same_as_cli, test_validate,
         test_media_type_parameters,
         test_openapi, test_schemas, test_unknown_schema, test_head, test_query_ignored,
         test_log_lines, test_log_escapes_path)]
