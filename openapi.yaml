@@ -5254,7 +5254,8 @@ components:
             changes:
               description: 'For each input that can: the change of it alone (request''s unit; negative
                 = forward or smaller) that brings the worst case at every point to the threshold (the
-                recommended margin), linearly with the band held; 0 when it is already there.'
+                recommended margin), linearly with the band held; the nominal margin instead when the
+                verdict reads it (verdict_margin nominal); 0 when it is already there.'
               type: array
               items:
                 type: object

@@ -265,6 +265,24 @@ for field, change, tol in (("cg", changes["cg"], 1e-4), ("span", changes["fin_sp
           abs(worst - 1.0) < tol and (field != "cg" or (after["verdict"] == "pass" and rc == 0)),
           worst)
 
+# With verdict_margin "nominal" the change named is the nominal margin's:
+# below_recommended_windy.json is 1.34322 cal nominal on its 54 mm body,
+# under the windy 1.5; (1.5 - 1.34322) x 54 = 8.466 mm of CG forward, which
+# applied brings the nominal margin (not the worst case) to 1.5.
+BW = DATA / "below_recommended_windy.json"
+rc, out, _ = run(BW)
+m = re.search(r"for a nominal margin of 1\.5 calibres, move the CG ([\d.]+) mm forward", out)
+check("nominal: the change named is for the nominal margin, by hand 8.47 mm",
+      m and abs(float(m.group(1)) - (1.5 - 1.34322) * 54) < 0.01, out)
+req = json.loads(BW.read_text())
+_, v = one(BW)
+req["vehicle"]["mass"]["cg"] += {c["input"]: c["change"]
+                                 for c in v["stability"]["uncertainty"]["changes"]}["cg"]
+rc, out, _ = run("--format", "json", "-", stdin=json.dumps(req).encode())
+after = json.loads(out)["vehicles"][0]["stability"]
+check("nominal: the CG change applied gives a nominal margin of 1.5 cal",
+      abs(after["min_static_margin_calibers"] - 1.5) < 1e-4, after["min_static_margin_calibers"])
+
 # ---- Exit codes ----
 rc, _, _ = run(DATA / "pass_calm.json", DATA / "below_recommended_windy.json")
 check("pass + warn: 0", rc == 0, rc)

@@ -54,7 +54,8 @@ static fixture *run(const aero_case *c, bool uncertain)
     assert_int_equal(aero_extended_prepare(&f->p, &f->s, NULL), AERO_OK);
     aero_uncertainty_input in = {.prepared = &f->p,
                                  .barrowman = &f->b,
-                                 .threshold = aero_stability_recommend(&f->p).recommended};
+                                 .threshold = aero_stability_recommend(&f->p).recommended,
+                                 .nominal = c->limits.nominal_margin};
     assert_int_equal(aero_uncertainty_bands(&in, f->pts, &f->sum), AERO_OK);
     f->diags = aero_diags_over(f->store, 64);
     aero_stability_input si = {.prepared = &f->p, .barrowman = &f->b, .setup = &f->s};
@@ -139,11 +140,34 @@ static void verdict_on_the_worst_case(void **state)
     free(f);
 }
 
+/* The change named is for the margin the verdict reads. A recommended
+ * margin of 2 cal, d = 0.1 m, d(margin)/d(CG) = -1/d: the worst case
+ * 1.15285 cal needs the CG (2 - 1.15285) x 0.1 = 84.715 mm forward, the
+ * nominal 1.67688 cal (2 - 1.67688) x 0.1 = 32.312 mm. */
+static void changes_for_the_margin_the_verdict_reads(void **state)
+{
+    (void)state;
+    aero_case c = cone_case();
+    c.tolerances.cg = 0.01;
+    c.limits.has_recommended_margin = true;
+    c.limits.recommended_margin = 2.0;
+    fixture *f = run(&c, true);
+    assert_false(f->sum.nominal);
+    assert_rel(f->sum.change[AERO_UNC_CG], -0.084715, 1e-4);
+    free(f);
+    c.limits.nominal_margin = true;
+    f = run(&c, true);
+    assert_true(f->sum.nominal);
+    assert_rel(f->sum.change[AERO_UNC_CG], -0.032312, 1e-4);
+    free(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(bands_without_reanalysis),
         cmocka_unit_test(verdict_on_the_worst_case),
+        cmocka_unit_test(changes_for_the_margin_the_verdict_reads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

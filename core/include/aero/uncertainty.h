@@ -92,10 +92,12 @@ typedef struct aero_uncertainty_summary {
     size_t nominal_point, worst_point;   /* the lowest nominal and worst-case margins */
     double nominal_min, worst_min, band_at_worst;
     double threshold;             /* calibres, as given */
+    bool nominal;                 /* as given: the changes are the nominal margin's */
     /* The change of each input (metres; negative is forward or smaller)
-     * bringing the lowest worst-case margin over the points up to the
-     * threshold, linearly with the band held: 0 when it is already there;
-     * absent when no change of that input alone does. */
+     * bringing the lowest worst-case margin over the points (the nominal
+     * one when nominal) up to the threshold, linearly with the band held:
+     * 0 when it is already there; absent when no change of that input
+     * alone does. */
     bool has_change[AERO_UNC_INPUT_COUNT];
     double change[AERO_UNC_INPUT_COUNT];
 } aero_uncertainty_summary;
@@ -108,6 +110,9 @@ typedef struct {
     const aero_extended_point *mach;
     size_t n_mach;
     double threshold;             /* calibres the worst case should keep */
+    /* The verdict reads the nominal margin (flight.verdict_margin): the
+     * changes bring the nominal margin to the threshold, not the worst case. */
+    bool nominal;
 } aero_uncertainty_input;
 
 /* Room for the perturbed analyses: caller-owned, about 57 kB. A case whose

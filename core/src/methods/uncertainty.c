@@ -374,14 +374,16 @@ static void combine(const aero_tolerances *t, double d, double cg, bool has_cg, 
     }
 }
 
-/* The smallest change of input i with worst_k + s_k x >= threshold at every
- * point: the intersection of the half-lines, nearest 0. */
+/* The smallest change of input i with m_k + s_k x >= threshold at every
+ * point, m the worst case (the nominal margin when nominal): the
+ * intersection of the half-lines, nearest 0. */
 static bool change_for(const aero_unc_point *pts, size_t n, aero_unc_input i, double threshold,
-                       double *out)
+                       bool nominal, double *out)
 {
     double lo = -HUGE_VAL, hi = HUGE_VAL;
     for (size_t k = 0; k < n; ++k) {
-        double need = threshold - pts[k].worst, s = pts[k].sensitivity[i];
+        double need = threshold - (nominal ? pts[k].margin : pts[k].worst);
+        double s = pts[k].sensitivity[i];
         if (!pts[k].has_sensitivity[i])
             return false;
         if (s > 0.0)
@@ -405,6 +407,7 @@ static void summarise(const aero_uncertainty_input *in, const aero_unc_point *pt
     s->has_margin = has_cg;
     s->cg = has_cg ? cg : 0.0;
     s->threshold = in->threshold;
+    s->nominal = in->nominal;
     if (!has_cg)
         return;
     for (size_t k = 0; k < n; ++k) {
@@ -419,7 +422,8 @@ static void summarise(const aero_uncertainty_input *in, const aero_unc_point *pt
         }
     }
     for (int i = 0; i < AERO_UNC_INPUT_COUNT; ++i)
-        s->has_change[i] = change_for(pts, n, (aero_unc_input)i, in->threshold, &s->change[i]);
+        s->has_change[i] = change_for(pts, n, (aero_unc_input)i, in->threshold, in->nominal,
+                                      &s->change[i]);
 }
 
 aero_status aero_uncertainty_linear(const aero_uncertainty_input *in, aero_uncertainty_work *work,

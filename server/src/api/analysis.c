@@ -201,7 +201,8 @@ static int run_uncertainty(aerod_run run, bool sensitivities, aerod_analysis *a,
                                  .barrowman = &a->barrowman,
                                  .mach = env,
                                  .n_mach = n_env,
-                                 .threshold = aero_stability_recommend(&a->p).recommended};
+                                 .threshold = aero_stability_recommend(&a->p).recommended,
+                                 .nominal = a->p.c.limits.nominal_margin};
     const aero_tolerances *t = &a->p.c.tolerances;
     if (!has_tolerance(t)) {
         if (aero_uncertainty_bands(&in, a->unc, &a->unc_summary) != AERO_OK)

@@ -554,7 +554,8 @@ static void band_source_words(const aero_unc_point *u, char *buf, size_t cap)
     }
 }
 
-/* One change that brings the worst case to the threshold, in words. */
+/* One change that brings the worst case (or the nominal margin) to the
+ * threshold, in words. */
 static int change_words(const aerod_text_ctx *r, aero_unc_input i, double x, char *b, size_t cap)
 {
     double v = fabs(L1(r, x));
@@ -577,10 +578,11 @@ static int change_words(const aerod_text_ctx *r, aero_unc_input i, double x, cha
 }
 
 /* "; for a worst case of 1 calibres, move the CG 28 mm forward, or add 11
- * mm of fin span, or ...": the nose length's change (which moves the CG
- * too) is left to the reply; the
- * first three changes the analysis found, in the order a builder reaches
- * for them; the reply's stability.uncertainty.changes holds every one. */
+ * mm of fin span, or ..." ("for a nominal margin" when the verdict reads
+ * it): the nose length's change (which moves the CG too) is left to the
+ * reply; the first three changes the analysis found, in the order a
+ * builder reaches for them; the reply's stability.uncertainty.changes
+ * holds every one. */
 static void changes_words(const aerod_text_ctx *r, char *b, size_t cap)
 {
     static const aero_unc_input ORDER[] = {AERO_UNC_CG, AERO_UNC_FIN_SPAN, AERO_UNC_FIN_POSITION,
@@ -595,8 +597,8 @@ static void changes_words(const aerod_text_ctx *r, char *b, size_t cap)
         if (n)
             len += (size_t)snprintf(b + len, cap - len, ", or ");
         else
-            len += (size_t)snprintf(b + len, cap - len, "; for a worst case of %g calibres, ",
-                                    s->threshold);
+            len += (size_t)snprintf(b + len, cap - len, "; for a %s of %g calibres, ",
+                                    s->nominal ? "nominal margin" : "worst case", s->threshold);
         if (len < cap)
             len += (size_t)change_words(r, i, s->change[i], b + len, cap - len);
         ++n;
