@@ -389,6 +389,58 @@ static void test_uncertainty_bands(void **state)
     aerod_analysis_free(a);
 }
 
+/* alpha3 with its burnout CG 10 mm aft of the launch CG (185 mm) and a
+ * peak Mach of 0.3 in its 0.1-0.5 sweep: the margin plot's band is drawn
+ * around the burnout curve (the aft-most CG, the lowest margin) and only
+ * over the envelope, Mach 0.1 to 0.3, each point's margin the burnout
+ * margin of the plain analysis. */
+static void test_bands_at_burnout_and_peak(void **state)
+{
+    (void)state;
+    static const char body[] =
+        "{\"vehicle\": {\"units\": \"mm\","
+        " \"nose\": {\"shape\": \"tangent_ogive\", \"length\": 70, \"diameter\": 24},"
+        " \"body\": [{\"type\": \"tube\", \"length\": 230, \"diameter\": 24}],"
+        " \"fin_sets\": [{\"count\": 3, \"root_chord\": 50, \"tip_chord\": 30, \"span\": 50,"
+        " \"sweep_length\": 20, \"position\": 250}],"
+        " \"mass\": {\"cg\": 175, \"cg_burnout\": 185}},"
+        " \"conditions\": {\"mach\": {\"from\": 0.1, \"to\": 0.5, \"step\": 0.1}},"
+        " \"flight\": {\"peak_mach\": 0.3}}";
+    aerod_analysis *a = analysis_of(body, sizeof body - 1);
+    assert_true(a->has_unc);
+    assert_int_equal(a->n_unc, 4);   /* Barrowman, then Mach 0.1 to 0.3 */
+    for (size_t i = 1; i < a->n_unc; ++i)
+        assert_near(a->unc[i].margin, a->mach[i - 1].margin_burnout.calibers, 1e-12);
+    xmlDocPtr doc = render(a, AEROD_IMAGE_MARGIN);
+    assert_non_null(doc);
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    scale sx = {0}, sy = {0};
+    int nx = 0, ny = 0;
+    tick_scale(root, "x-tick", "x1", &sx, &nx);
+    tick_scale(root, "y-tick", "y1", &sy, &ny);
+    assert_true(nx >= 2 && ny >= 2);
+    assert_null(find_id(root, "band-extended"));
+    xmlNodePtr ext = find_id(root, "band-extended-burnout");
+    assert_non_null(ext);
+    for (size_t i = 1; i < a->n_unc; ++i) {
+        const aero_unc_point *pt = &a->unc[i];
+        assert_true(has_vertex(ext, map(&sx, pt->mach), map(&sy, pt->margin + pt->band)));
+        assert_true(has_vertex(ext, map(&sx, pt->mach), map(&sy, pt->margin - pt->band)));
+    }
+    /* nothing past the peak: every vertex at or before Mach 0.3 */
+    xmlChar *pts = xmlGetProp(ext, (const xmlChar *)"points");
+    for (const char *p = (const char *)pts; *p;) {
+        char *end;
+        double vx = strtod(p, &end);
+        strtod(end + 1, &end);
+        assert_true(vx <= map(&sx, 0.3) + 0.05);
+        p = end;
+    }
+    xmlFree(pts);
+    xmlFreeDoc(doc);
+    aerod_analysis_free(a);
+}
+
 /* A name with markup is text in the title; a vehicle without a CG has no
  * margin plot and no CG marks. */
 static void test_escaping_and_availability(void **state)
@@ -435,6 +487,7 @@ int main(void)
         cmocka_unit_test(test_side_view_scale),
         cmocka_unit_test(test_points_per_mach),
         cmocka_unit_test(test_uncertainty_bands),
+        cmocka_unit_test(test_bands_at_burnout_and_peak),
         cmocka_unit_test(test_escaping_and_availability),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
