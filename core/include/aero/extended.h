@@ -71,6 +71,10 @@ typedef struct {
     double wedge_base;        /* t s / A for a wedge section (its mean face slope), else 0 */
     double attached_root;     /* share of the root chord over attached body flow (1 paper) */
     double xbt_mach1;         /* the subsonic X_B(T)/C_R table at Mach 1 */
+    /* The general model's transonic bridge: it ends at bridge_end (the
+     * start of linear theory) and matches the values y and slopes d of
+     * both ends, all fixed by the planform. */
+    double bridge_end, bridge_y0, bridge_d0, bridge_y1, bridge_d1;
     double cna_alpha_mach;    /* the general model's CN_alpha0 at the angle block's Mach */
     double cp_alpha0;         /* the fin CP table at that Mach and zero angle */
     aero_table_pos kbt_d_cr;  /* d/C_R on the K_B(T) graphs */

@@ -127,6 +127,8 @@ static double attached_root_share(const aero_vehicle *v, const aero_geometry *g,
  * an ellipse and a free-form outline derived from it by aero_case_prepare).
  * Only a trapezoid can be the Aspire planform: its tables are for that one
  * straight-edged shape. */
+static void bridge_prepare(aero_ext_fin *f);
+
 static void fin_prepare(const aero_vehicle *v, const aero_geometry *g, aero_extended_setup *s,
                         size_t i, aero_diags *notes)
 {
@@ -171,6 +173,7 @@ static void fin_prepare(const aero_vehicle *v, const aero_geometry *g, aero_exte
     /* What the angle block and the carry-over's CP take at one Mach each:
      * computed once, their clamps reported where they are used. */
     aeroi_carry_over_prepare(e);
+    bridge_prepare(e);
     e->cna_alpha_mach = aeroi_general_fin_cna(e, s->alpha_mach);
     e->cp_alpha0 = aeroi_lookup2_value(&AEROI_T_FIN_CP_LOW_MACH, s->alpha_mach, 0.0);
     fin_notes(f, fg, e, i, notes);
@@ -241,24 +244,30 @@ static double supersonic_start(double tan_le)
     return sqrt(1.0 + beta * beta);
 }
 
+/* The bridge's ends, their values and one-sided slopes, once per fin set:
+ * every transonic Mach would otherwise evaluate both formulas four times. */
+static void bridge_prepare(aero_ext_fin *f)
+{
+    double m1 = SUBSONIC_END, m2 = supersonic_start(f->tan_le), h = 1e-4;
+    f->bridge_end = m2;
+    f->bridge_y0 = diederich(m1, f->aspect_ratio, f->cos_mid);
+    f->bridge_d0 = (f->bridge_y0 - diederich(m1 - h, f->aspect_ratio, f->cos_mid)) / h;
+    f->bridge_y1 = supersonic_slope(f, m2);
+    f->bridge_d1 = (supersonic_slope(f, m2 + h) - f->bridge_y1) / h;
+}
+
 double aeroi_general_fin_cna(const aero_ext_fin *f, double mach)
 {
-    double m2 = supersonic_start(f->tan_le);
     if (mach <= SUBSONIC_END)
         return diederich(mach, f->aspect_ratio, f->cos_mid);
-    if (mach >= m2)
+    if (mach >= f->bridge_end)
         return supersonic_slope(f, mach);
     /* Cubic Hermite bridge matching values and slopes at both ends: it rises
      * through Mach 1 from the subsonic slope and falls into linear theory. */
-    double m1 = SUBSONIC_END, h = 1e-4;
-    double y0 = diederich(m1, f->aspect_ratio, f->cos_mid);
-    double d0 = (y0 - diederich(m1 - h, f->aspect_ratio, f->cos_mid)) / h;
-    double y1 = supersonic_slope(f, m2);
-    double d1 = (supersonic_slope(f, m2 + h) - y1) / h;
-    double w = m2 - m1, t = (mach - m1) / w;
+    double w = f->bridge_end - SUBSONIC_END, t = (mach - SUBSONIC_END) / w;
     double t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * w * d0 + (-2 * t3 + 3 * t2) * y1 +
-           (t3 - t2) * w * d1;
+    return (2 * t3 - 3 * t2 + 1) * f->bridge_y0 + (t3 - 2 * t2 + t) * w * f->bridge_d0 +
+           (-2 * t3 + 3 * t2) * f->bridge_y1 + (t3 - t2) * w * f->bridge_d1;
 }
 
 /* The CP moves from the subsonic value (Barrowman 3.13) to the planform
