@@ -139,8 +139,8 @@ int main(int argc, char **argv)
             printf("%s, envelope %s: plain %.1f us, with uncertainty %.1f us, ratio %.2f "
                    "(least of %d rounds of %ld)\n",
                    drag_too ? "analyze (with drag)" : "check (no drag)",
-                   peak ? "to peak Mach 0.8" : "the whole sweep", plain, with, with / plain,
-                   ROUNDS, n);
+                   peak ? "to peak Mach 0.8" : "the whole sweep", plain, with, with / plain, ROUNDS,
+                   n);
         }
     }
     printf("(check %.4f)\n", sink / (double)n);
