@@ -101,16 +101,24 @@ static void bands_without_reanalysis(void **state)
     free(f);
 }
 
+/* The cone with a CG tolerance of 10 mm and the recommended margin
+ * overridden to r calibres. */
+static aero_case cone_recommending(double r)
+{
+    aero_case c = cone_case();
+    c.tolerances.cg = 0.01;
+    c.limits.has_recommended_margin = true;
+    c.limits.recommended_margin = r;
+    return c;
+}
+
 /* The recommended margin 1.5 (the override): nominal 1.68 passes it, the
  * worst case 1.15 warns; min 1.2 makes the worst case fail, the nominal
  * pass. The finding's value is the margin the thresholds used. */
 static void verdict_on_the_worst_case(void **state)
 {
     (void)state;
-    aero_case c = cone_case();
-    c.tolerances.cg = 0.01;
-    c.limits.has_recommended_margin = true;
-    c.limits.recommended_margin = 1.5;
+    aero_case c = cone_recommending(1.5);
     fixture *f = run(&c, false);
     assert_int_equal(f->r.verdict, AERO_VERDICT_PASS);
     assert_null(find(f, AERO_D_MARGIN_BELOW_RECOMMENDED));
@@ -147,10 +155,7 @@ static void verdict_on_the_worst_case(void **state)
 static void changes_for_the_margin_the_verdict_reads(void **state)
 {
     (void)state;
-    aero_case c = cone_case();
-    c.tolerances.cg = 0.01;
-    c.limits.has_recommended_margin = true;
-    c.limits.recommended_margin = 2.0;
+    aero_case c = cone_recommending(2.0);
     fixture *f = run(&c, true);
     assert_false(f->sum.nominal);
     assert_rel(f->sum.change[AERO_UNC_CG], -0.084715, 1e-4);
