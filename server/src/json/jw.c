@@ -182,6 +182,13 @@ static uint64_t scaled(double a, int shift)
     return round_half_up(shift >= 0 ? a * P10[shift] : a / P10[-shift]);
 }
 
+/* The digit words below hold characters lowest byte first, as a
+ * little-endian machine (x86-64 and arm64, where aerod is built and tested)
+ * loads and stores them whole: a big-endian build stops here. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "jw.c's number placing assumes a little-endian machine"
+#endif
+
 /* The two characters of 0 <= k <= 99, the first in the low byte. */
 static uint64_t pair(uint64_t k)
 {
@@ -196,22 +203,14 @@ static uint64_t pair(uint64_t k)
 
 /* The JW_DIGITS (6) significant digits of m, 100000 <= m <= 999999, as
  * characters in the low six bytes of a word, the first in the lowest byte.
- * In a register, not in a buffer: the placing below reads them back at a
- * varying offset, and a load that spans two earlier stores cannot be
- * forwarded from them (it waited for them to reach the cache: a third of
- * the formatting time in perf). */
+ * In a register, not in a buffer: the placing below takes them at a
+ * varying offset, and a load spanning two earlier stores is not forwarded
+ * from them but waits for them to reach the cache. */
 static uint64_t six_digits(uint64_t m)
 {
     uint64_t low = m % 10000;
     return pair(m / 10000) | pair(low / 100) << 16 | pair(low % 100) << 32;
 }
-
-/* The words above hold characters lowest byte first, as a little-endian
- * machine (every Debian architecture aerod is built for) loads and stores
- * them whole. */
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
-#error "jw.c's number placing assumes a little-endian machine"
-#endif
 
 /* The eight bytes of w at p, the lowest first: one store. */
 static void store8(char *p, uint64_t w) { memcpy(p, &w, sizeof w); }
