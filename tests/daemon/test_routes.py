@@ -55,6 +55,12 @@ def test_every_example_on_every_route(ctx):
                 except AssertionError as e:
                     raise AssertionError("%s to %s: %s" % (name, route, e))
                 answered += r.status == 200
+                if name == "no_fins.json" and r.status == 200:
+                    doc = r.json()
+                    if route == "/v1/analyze":
+                        assert [c["name"] for c in doc["barrowman"]["components"]] == ["nose"], doc
+                    elif route == "/v1/check":
+                        assert doc["verdict"] == "fail", doc["verdict"]
     assert answered >= 60, answered
 
 
