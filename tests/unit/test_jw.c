@@ -295,6 +295,68 @@ static void limit_is_enforced(void **state)
     aerod_outbuf_free(&b);
 }
 
+/* jw_g against printf itself, for each digit count: random doubles over
+ * every exponent and over the messages' range, decimal ties of the count
+ * and their neighbours, powers of ten and their neighbours, zeros and the
+ * non-finite. */
+static void check_g(double v, long *checked)
+{
+    char got[JW_NUMBER_MAX], want[JW_NUMBER_MAX];
+    for (int p = 1; p <= 6; ++p) {
+        snprintf(want, sizeof want, "%.*g", p, v);
+        jw_g(got, p, v);
+        if (strcmp(got, want) != 0)
+            fail_msg("%a (%.17g), %d digits: jw_g \"%s\", printf \"%s\"", v, v, p, got, want);
+        ++*checked;
+    }
+}
+
+static void g_matches_printf(void **state)
+{
+    (void)state;
+    uint64_t rng = 20261220;
+    long checked = 0;
+    for (int i = 0; i < 100000; ++i)
+        check_g(from_bits(next_random(&rng)), &checked);
+    for (int i = 0; i < 300000; ++i) {   /* 2^-16 .. 2^24, either sign */
+        uint64_t r = next_random(&rng);
+        uint64_t biased = 1023 - 16 + r % 40;
+        check_g(from_bits((r & (UINT64_C(1) << 63)) | (biased << 52) |
+                          ((r >> 12) & ((UINT64_C(1) << 52) - 1))),
+                &checked);
+    }
+    for (int i = 0; i < 100000; ++i) {   /* d.dd5 10^k ties of 1 to 6 digits, either side */
+        uint64_t r = next_random(&rng);
+        char t[32];
+        int p = 1 + (int)(r % 6);
+        snprintf(t, sizeof t, "%.*f5e%d", p - 1, 1.0 + (double)((r >> 8) % 900000) / 100000.0,
+                 (int)((r >> 32) % 12) - 6);
+        double v = strtod(t, NULL);
+        check_g(v, &checked);
+        check_g(nextafter(v, 0), &checked);
+        check_g(nextafter(v, HUGE_VAL), &checked);
+    }
+    for (int k = -6; k <= 8; ++k) {   /* 10^k, 9.99..95 10^k and their neighbours */
+        for (int j = 0; j < 2; ++j) {
+            char t[32];
+            snprintf(t, sizeof t, j ? "9.999995e%d" : "1e%d", k);
+            double v = strtod(t, NULL), up = v, down = v;
+            check_g(v, &checked);
+            for (int n = 0; n < 3; ++n) {
+                up = nextafter(up, HUGE_VAL);
+                down = nextafter(down, 0);
+                check_g(up, &checked);
+                check_g(down, &checked);
+            }
+        }
+    }
+    const double edges[] = {0.0,    -0.0,     1e-4,     0.5,       1.0, 99.5,
+                            123456, 999999.5, HUGE_VAL, -HUGE_VAL, NAN};
+    for (size_t i = 0; i < COUNT(edges); ++i)
+        check_g(edges[i], &checked);
+    assert_true(checked > 3000000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -303,6 +365,7 @@ int main(void)
         cmocka_unit_test(limit_is_enforced),
         cmocka_unit_test(number_examples),
         cmocka_unit_test(numbers_match_the_oracle),
+        cmocka_unit_test(g_matches_printf),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

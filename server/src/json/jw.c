@@ -274,6 +274,67 @@ size_t jw_format_number(double v, char *buf)
     return n;
 }
 
+/* The fraction x - floor(x) within this of a half leaves the rounding to
+ * libc: x = a 10^s < 10^6 is one correctly rounded product, off by at most
+ * 6e-11, so outside it the nearest integer is certain. */
+#define JW_G_TIE 1e-7
+
+/* The digits of %.*g (p <= JW_DIGITS) for 1e-4 <= a < 10^p as six digits
+ * (p of them significant) and a's decimal exponent, or false where libc
+ * decides: near a tie, or when the rounding carries into a new digit. */
+static bool g_digits(double a, int p, uint64_t *d, int *exponent)
+{
+    int e10 = decimal_exponent(a), s = p - 1 - e10;
+    if (s < 0)
+        return false;   /* 10^p or more: the exponent form */
+    double x = a * P10[s], frac = x - floor(x);
+    if (fabs(frac - 0.5) < JW_G_TIE)
+        return false;
+    uint64_t m = (uint64_t)(x + 0.5);
+    uint64_t top = (uint64_t)P10[p];
+    if (m >= top || m < top / 10)
+        return false;
+    *d = six_digits(m * (uint64_t)P10[JW_DIGITS - p]);
+    *exponent = e10;
+    return true;
+}
+
+const char *jw_g(char *buf, int digits, double v)
+{
+    double a = fabs(v);
+    uint64_t d;
+    int e10;
+    if (digits < 1 || digits > JW_DIGITS || !(a >= 1e-4 && a < P10[digits]) ||
+        !g_digits(a, digits, &d, &e10)) {
+        snprintf(buf, JW_NUMBER_MAX, "%.*g", digits, v);
+        return buf;
+    }
+    char *o = buf;
+    if (v < 0)
+        *o++ = '-';
+    int keep = digits;   /* no trailing zeros, and no bare point */
+    while (keep > 1 && digit_at(d, keep - 1) == '0')
+        keep--;
+    int int_digits = e10 + 1;   /* <= 0 means "0.00ddd", down to -3 */
+    if (int_digits <= 0) {
+        memcpy(o, "0.000", 5);
+        o += 2 - int_digits;
+        store8(o, d);
+        o += keep;
+    } else {
+        store8(o, d);
+        if (keep > int_digits) {
+            o[int_digits] = '.';
+            store8(o + int_digits + 1, d >> (8 * int_digits));
+            o += keep + 1;
+        } else {
+            o += int_digits;
+        }
+    }
+    *o = '\0';
+    return buf;
+}
+
 void jw_number(jw *w, double v)
 {
     size_t k = comma(w);

@@ -31,6 +31,11 @@ void jw_number(jw *w, double v);
  * format of every reply (the CSV tables use it too). Returns the length. */
 #define JW_NUMBER_MAX 40
 size_t jw_format_number(double v, char *buf);
+/* printf's "%.*g" of v with digits (1 to 6) significant digits,
+ * NUL-terminated in buf of JW_NUMBER_MAX bytes, for the messages: the
+ * writer's digits where they are certain (plain notation, not near a
+ * decimal tie), libc's conversion elsewhere. Returns buf. */
+const char *jw_g(char *buf, int digits, double v);
 /* A number, or null where the value is intentionally unknown (NaN). */
 void jw_number_or_null(jw *w, double v);
 void jw_int(jw *w, long long v);
