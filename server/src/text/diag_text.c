@@ -9,7 +9,14 @@
 #include <string.h>
 
 #include "aero/constants.h"
+#include "json/jw.h"
 #include "text/messages.h"
+
+/* printf's %.Pg of v for a message, by the number writer (jw_g): a reply's
+ * messages otherwise spend most of their time in printf's floating-point
+ * conversion. Each use is a buffer of its own, alive to the end of the
+ * statement's block. */
+#define G(p, v) jw_g((char[JW_NUMBER_MAX]){0}, (p), (v))
 
 const char *aerod_field_name(aero_field f)
 {
@@ -245,46 +252,49 @@ static void detail(const aero_diag *is, const aerod_unit *u, char *buf, size_t c
     case AERO_D_OUTSIDE_VEHICLE:
     case AERO_D_TOO_MANY:
     case AERO_D_SWEEP_TOO_STEEP:
-        snprintf(buf, cap, " (got %g%s%s; allowed %g to %g%s%s)", v, sp, ut, lo, hi, sp, ut);
+        snprintf(buf, cap, " (got %s%s%s; allowed %s to %s%s%s)", G(6, v), sp, ut, G(6, lo),
+                 G(6, hi), sp, ut);
         break;
     case AERO_D_FINS_CROWDED:
         snprintf(buf, cap, " (%.0f fins there; at most %.0f)", is->value, is->hi);
         break;
     case AERO_D_FIN_BEYOND_VEHICLE:
         /* the value is a station along the vehicle whatever the field */
-        snprintf(buf, cap, " (it reaches %g %s from the nose tip; allowed %g to %g %s)",
-                 aerod_shown(u, AEROD_Q_LENGTH, is->value), u->name,
-                 aerod_shown(u, AEROD_Q_LENGTH, is->lo), aerod_shown(u, AEROD_Q_LENGTH, is->hi),
-                 u->name);
+        snprintf(buf, cap, " (it reaches %s %s from the nose tip; allowed %s to %s %s)",
+                 G(6, aerod_shown(u, AEROD_Q_LENGTH, is->value)), u->name,
+                 G(6, aerod_shown(u, AEROD_Q_LENGTH, is->lo)),
+                 G(6, aerod_shown(u, AEROD_Q_LENGTH, is->hi)), u->name);
         break;
     case AERO_D_LONGER_THAN_BODY:
-        snprintf(buf, cap, " (%s%g %s; the body, the nose excluded, is %g %s long)",
+        snprintf(buf, cap, " (%s%s %s; the body, the nose excluded, is %s %s long)",
                  is->at.part == AERO_PART_RAIL_BUTTONS ? "count x diameter, the buttons in a row "
                                                          "along the rail: "
                                                        : "got ",
-                 v, u->name, hi, u->name);
+                 G(6, v), u->name, G(6, hi), u->name);
         break;
     case AERO_D_DIAMETER_MISMATCH:
     case AERO_D_TUBE_DIAMETERS:
-        snprintf(buf, cap, " (got %g%s%s, expected %g%s%s)", v, sp, ut, lo, sp, ut);
+        snprintf(buf, cap, " (got %s%s%s, expected %s%s%s)", G(6, v), sp, ut, G(6, lo), sp, ut);
         break;
     case AERO_D_FINS_ON_NOSE:
-        snprintf(buf, cap, " (root leading edge at %g%s%s; the nose ends at %g%s%s)", v, sp, ut, lo,
-                 sp, ut);
+        snprintf(buf, cap, " (root leading edge at %s%s%s; the nose ends at %s%s%s)", G(6, v), sp,
+                 ut, G(6, lo), sp, ut);
         break;
     case AERO_D_FINS_OFF_AFT_END:
-        snprintf(buf, cap, " (root trailing edge at %g%s%s; the body ends at %g%s%s)", v, sp, ut,
-                 hi, sp, ut);
+        snprintf(buf, cap, " (root trailing edge at %s%s%s; the body ends at %s%s%s)", G(6, v), sp,
+                 ut, G(6, hi), sp, ut);
         break;
     case AERO_D_OUTLINE_START:
-    case AERO_D_OUTLINE_END: snprintf(buf, cap, " (got [%g, %g]%s%s)", v, lo, sp, ut); break;
+    case AERO_D_OUTLINE_END:
+        snprintf(buf, cap, " (got [%s, %s]%s%s)", G(6, v), G(6, lo), sp, ut);
+        break;
     case AERO_D_OUTLINE_CROSSING:
         snprintf(buf, cap, " (it meets the edge from point %.0f)", is->value);
         break;
     case AERO_D_MISSING:
     case AERO_D_NO_FIN_THICKNESS:
     case AERO_D_NOT_FOR_PLANFORM: buf[0] = '\0'; break;
-    default: snprintf(buf, cap, " (got %g%s%s)", v, sp, ut); break;
+    default: snprintf(buf, cap, " (got %s%s%s)", G(6, v), sp, ut); break;
     }
 }
 
@@ -299,8 +309,8 @@ void aerod_validation_message(const aero_diag *d, const aerod_unit *u, char *buf
         break;
     case AERO_D_LIMIT_POSITIVE: snprintf(buf, cap, AEROD_MSG_MUST_BE_GREATER_THAN_ZERO); break;
     case AERO_D_NOZZLE_TOO_LARGE:
-        snprintf(buf, cap, "must not exceed the aft diameter of the body (%g %s)",
-                 aerod_shown(u, AEROD_Q_LENGTH, d->hi), u->name);
+        snprintf(buf, cap, "must not exceed the aft diameter of the body (%s %s)",
+                 G(6, aerod_shown(u, AEROD_Q_LENGTH, d->hi)), u->name);
         break;
     case AERO_D_LUG_BORE: snprintf(buf, cap, "must be less than outer_diameter"); break;
     case AERO_D_DEGENERATE:
@@ -312,8 +322,8 @@ void aerod_validation_message(const aero_diag *d, const aerod_unit *u, char *buf
         if (d->at.field == AERO_FIELD_POINTS && d->at.has_item) {
             snprintf(buf, cap,
                      "must lie above the root (y > 0): only the first and last points of the "
-                     "outline lie on it (got y = %g %s)",
-                     aerod_shown(u, q, d->value), u->name);
+                     "outline lie on it (got y = %s %s)",
+                     G(6, aerod_shown(u, q, d->value)), u->name);
             break;
         }
         detail(d, u, more, sizeof more);
@@ -373,8 +383,8 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
     switch (n->code) {
     case AERO_D_TABLE_CLAMPED:
         snprintf(b, cap,
-                 "%s = %g lies outside the table %s (%g to %g): the value at its edge is used", par,
-                 n->value, src, n->lo, n->hi);
+                 "%s = %s lies outside the table %s (%s to %s): the value at its edge is used", par,
+                 G(6, n->value), src, G(6, n->lo), G(6, n->hi));
         break;
     case AERO_D_NOSE_FINENESS:
     case AERO_D_BODY_LENGTH:
@@ -384,19 +394,19 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
     case AERO_D_BOATTAIL_SLOPE:
     case AERO_D_MACH_RANGE:
     case AERO_D_ALPHA_RANGE:
-        snprintf(b, cap, "%s = %g is outside the range of %s (%g to %g, paper section 8)", par,
-                 n->value, src, n->lo, n->hi);
+        snprintf(b, cap, "%s = %s is outside the range of %s (%s to %s, paper section 8)", par,
+                 G(6, n->value), src, G(6, n->lo), G(6, n->hi));
         break;
     case AERO_D_REYNOLDS_RANGE:
-        snprintf(b, cap, "body Reynolds number %.3g is outside the range of %s (%.0e to %.0e)",
-                 n->value, src, n->lo, n->hi);
+        snprintf(b, cap, "body Reynolds number %s is outside the range of %s (%.0e to %.0e)",
+                 G(3, n->value), src, n->lo, n->hi);
         break;
     case AERO_D_BOATTAIL_SEPARATION:
         snprintf(b, cap,
-                 "boat-tail half-angle %.3g deg exceeds %g deg: the flow separates, which "
+                 "boat-tail half-angle %s deg exceeds %s deg: the flow separates, which "
                  "the lift given (attached flow) does not model; the boat-tail then only adds "
                  "drag instead of relieving the base",
-                 n->value, n->hi);
+                 G(3, n->value), G(6, n->hi));
         break;
     case AERO_D_NOSE_NOT_TANGENT_OGIVE:
         snprintf(b, cap,
@@ -405,15 +415,15 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
         break;
     case AERO_D_FIN_MODEL_ASPIRE:
         snprintf(b, cap,
-                 "fin set %zu is the Aspire planform (aspect ratio %.3g, taper %.3g): "
+                 "fin set %zu is the Aspire planform (aspect ratio %s, taper %s): "
                  "the paper's ESDU tables are used",
-                 n->at.index, n->value, n->hi);
+                 n->at.index, G(3, n->value), G(3, n->hi));
         break;
     case AERO_D_FIN_MODEL_GENERAL:
         snprintf(b, cap,
-                 "fin set %zu (aspect ratio %.3g, taper %.3g) is not the Aspire planform "
+                 "fin set %zu (aspect ratio %s, taper %s) is not the Aspire planform "
                  "(2.029, 0.327): the general fin model is used",
-                 n->at.index, n->value, n->hi);
+                 n->at.index, G(3, n->value), G(3, n->hi));
         break;
     case AERO_D_FINS_ROLL_DEPENDENT:
         snprintf(b, cap,
@@ -423,9 +433,9 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
         break;
     case AERO_D_FIN_FIN_INTERFERENCE:
         snprintf(b, cap,
-                 "%.0f fins: the fin-fin interference factor %.3g is applied (Niskanen, "
+                 "%.0f fins: the fin-fin interference factor %s is applied (Niskanen, "
                  "OpenRocket technical documentation, table 3.3)",
-                 n->value, n->lo);
+                 n->value, G(3, n->lo));
         break;
     case AERO_D_TRANSITION_BARROWMAN:
         snprintf(b, cap,
@@ -442,16 +452,16 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
     case AERO_D_CARRY_OVER_SEPARATED:
         snprintf(b, cap,
                  "only %.0f %% of this fin set's root chord lies over attached body flow; the "
-                 "rest is over a boat-tail steeper than %g deg, where the flow separates, so "
+                 "rest is over a boat-tail steeper than %s deg, where the flow separates, so "
                  "the fins' carry-over onto the body (K_B(T)) is reduced in proportion",
-                 100.0 * n->value, n->hi);
+                 100.0 * n->value, G(6, n->hi));
         break;
     case AERO_D_TRANSONIC_CP:
         snprintf(b, cap,
-                 "Mach %g is in the transonic zone (%g to %g), where the ESDU data are "
+                 "Mach %s is in the transonic zone (%s to %s), where the ESDU data are "
                  "sketchy: the CP movement there is not modelled and a large part of a calibre "
                  "of margin can vanish",
-                 n->value, n->lo, n->hi);
+                 G(6, n->value), G(6, n->lo), G(6, n->hi));
         break;
     case AERO_D_VISCOUS_TURBULENT:
         snprintf(b, cap,
@@ -468,8 +478,8 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
     case AERO_D_NOSE_WAVE_DRAG_CONE:
         snprintf(b, cap,
                  "the nose's supersonic wave drag is that of its equivalent cone "
-                 "(half-angle %.3g deg, %s): an upper estimate for ogive and Haack shapes",
-                 n->value, src);
+                 "(half-angle %s deg, %s): an upper estimate for ogive and Haack shapes",
+                 G(3, n->value), src);
         break;
     case AERO_D_FINS_FRONTAL_AREA:
         snprintf(b, cap,
@@ -480,9 +490,9 @@ static void note_sentence(const aero_diag *n, char *b, size_t cap)
         break;
     case AERO_D_DRAG_ABOVE_GENERIC:
         snprintf(b, cap,
-                 "at Mach %g the build-up's CD is %.2g times the paper's generic curve (%s): its "
+                 "at Mach %s the build-up's CD is %s times the paper's generic curve (%s): its "
                  "largest term is the %s drag, %.0f %% of the total (drag.components)",
-                 n->mach, n->value, src, drag_term_words(par), 100.0 * n->extra);
+                 G(6, n->mach), G(2, n->value), src, drag_term_words(par), 100.0 * n->extra);
         break;
     case AERO_D_DRAG_FLIGHT_AVERAGE:
         snprintf(b, cap,
@@ -509,13 +519,15 @@ static void cg_words(const aerod_text_ctx *r, const aero_cg_stability *c, char *
     const char *u = r->unit->name;
     switch (c->kind) {
     case AERO_CG_LAUNCH:
-        snprintf(buf, cap, "the CG at %g %s (vehicle.mass.cg)", L1(r, c->x), u);
+        snprintf(buf, cap, "the CG at %s %s (vehicle.mass.cg)", G(6, L1(r, c->x)), u);
         break;
     case AERO_CG_BURNOUT:
-        snprintf(buf, cap, "the burnout CG at %g %s (vehicle.mass.cg_burnout)", L1(r, c->x), u);
+        snprintf(buf, cap, "the burnout CG at %s %s (vehicle.mass.cg_burnout)", G(6, L1(r, c->x)),
+                 u);
         break;
     case AERO_CG_POSITION:
-        snprintf(buf, cap, "the CG at %g %s (flight.cg_positions[%zu])", L1(r, c->x), u, c->index);
+        snprintf(buf, cap, "the CG at %s %s (flight.cg_positions[%zu])", G(6, L1(r, c->x)), u,
+                 c->index);
         break;
     }
 }
@@ -524,7 +536,7 @@ static void cg_words(const aerod_text_ctx *r, const aero_cg_stability *c, char *
 static void where_words(const aero_diag *f, char *buf, size_t cap)
 {
     if (f->method == AERO_METHOD_EXTENDED && f->has_mach)
-        snprintf(buf, cap, "at Mach %g (extended method)", f->mach);
+        snprintf(buf, cap, "at Mach %s (extended method)", G(6, f->mach));
     else
         snprintf(buf, cap, "by the Barrowman method");
 }
@@ -562,17 +574,18 @@ static int change_words(const aerod_text_ctx *r, aero_unc_input i, double x, cha
     const char *u = r->unit->name;
     switch (i) {
     case AERO_UNC_CG:
-        return snprintf(b, cap, "move the CG %.3g %s %s", v, u, x < 0.0 ? "forward" : "aft");
+        return snprintf(b, cap, "move the CG %s %s %s", G(3, v), u, x < 0.0 ? "forward" : "aft");
     case AERO_UNC_FIN_SPAN:
-        return snprintf(b, cap, x < 0.0 ? "cut %.3g %s of fin span" : "add %.3g %s of fin span", v,
-                        u);
+        return snprintf(b, cap, x < 0.0 ? "cut %s %s of fin span" : "add %s %s of fin span",
+                        G(3, v), u);
     case AERO_UNC_FIN_POSITION:
-        return snprintf(b, cap, "move the fins %.3g %s %s", v, u, x < 0.0 ? "forward" : "aft");
+        return snprintf(b, cap, "move the fins %s %s %s", G(3, v), u, x < 0.0 ? "forward" : "aft");
     case AERO_UNC_ROOT_CHORD:
-        return snprintf(b, cap, "%s the root chord by %.3g %s", x < 0.0 ? "shorten" : "lengthen", v,
-                        u);
+        return snprintf(b, cap, "%s the root chord by %s %s", x < 0.0 ? "shorten" : "lengthen",
+                        G(3, v), u);
     case AERO_UNC_NOSE_LENGTH:
-        return snprintf(b, cap, "%s the nose by %.3g %s", x < 0.0 ? "shorten" : "lengthen", v, u);
+        return snprintf(b, cap, "%s the nose by %s %s", x < 0.0 ? "shorten" : "lengthen", G(3, v),
+                        u);
     default: return snprintf(b, cap, "%s", "");
     }
 }
@@ -597,8 +610,9 @@ static void changes_words(const aerod_text_ctx *r, char *b, size_t cap)
         if (n)
             len += (size_t)snprintf(b + len, cap - len, ", or ");
         else
-            len += (size_t)snprintf(b + len, cap - len, "; for a %s of %g calibres, ",
-                                    s->nominal ? "nominal margin" : "worst case", s->threshold);
+            len += (size_t)snprintf(b + len, cap - len, "; for a %s of %s calibres, ",
+                                    s->nominal ? "nominal margin" : "worst case",
+                                    G(6, s->threshold));
         if (len < cap)
             len += (size_t)change_words(r, i, s->change[i], b + len, cap - len);
         ++n;
@@ -620,20 +634,23 @@ static void uncertain_margin_words(const aerod_text_ctx *r, const aero_stability
     band_source_words(u, src, sizeof src);
     char lowest[96] = "", at[32] = "by Barrowman";
     if (w->method == AERO_METHOD_EXTENDED)
-        snprintf(at, sizeof at, "at Mach %g", w->mach);
+        snprintf(at, sizeof at, "at Mach %s", G(6, w->mach));
     if (s->used_point != r->unc->nominal_point)
-        snprintf(lowest, sizeof lowest, "; the nominal margin is lowest, %.3g calibres, %s",
-                 r->unc->nominal_min, r->unc->nominal_point == 0 ? "by Barrowman" : "elsewhere");
+        snprintf(lowest, sizeof lowest, "; the nominal margin is lowest, %s calibres, %s",
+                 G(3, r->unc->nominal_min),
+                 r->unc->nominal_point == 0 ? "by Barrowman" : "elsewhere");
     if (s->limits.nominal_margin)
         snprintf(b, cap,
-                 "the nominal static margin is %.3g calibres (%.3g %% of the length) %s with %s "
-                 "(worst case %.3g calibres %s, less a band of %.3g from %s)",
-                 f->value, f->extra, where, cgw, w->worst, at, w->band, src);
+                 "the nominal static margin is %s calibres (%s %% of the length) %s with %s "
+                 "(worst case %s calibres %s, less a band of %s from %s)",
+                 G(3, f->value), G(3, f->extra), where, cgw, G(3, w->worst), at, G(3, w->band),
+                 src);
     else
         snprintf(b, cap,
-                 "the worst-case static margin is %.3g calibres (%.3g %% of the length) %s with "
-                 "%s (nominal %.3g less a band of %.3g calibres from %s%s)",
-                 f->value, f->extra, where, cgw, u->margin, u->band, src, lowest);
+                 "the worst-case static margin is %s calibres (%s %% of the length) %s with "
+                 "%s (nominal %s less a band of %s calibres from %s%s)",
+                 G(3, f->value), G(3, f->extra), where, cgw, G(3, u->margin), G(3, u->band), src,
+                 lowest);
 }
 
 static const char *const TABLE_ROWS[AERO_PROFILE_COUNT] = {"dead calm", "windy", "jetstream",
@@ -654,9 +671,9 @@ static void margin_sentence(const aerod_text_ctx *r, const aero_stability_result
         changes_words(r, changes, sizeof changes);
     } else {
         snprintf(head, sizeof head,
-                 "the static margin %s %.3g calibres (%.3g %% of the length) %s with %s",
-                 f->code == AERO_D_MARGIN_NEGATIVE ? "is" : "falls to", f->value, f->extra, where,
-                 cgw);
+                 "the static margin %s %s calibres (%s %% of the length) %s with %s",
+                 f->code == AERO_D_MARGIN_NEGATIVE ? "is" : "falls to", G(3, f->value),
+                 G(3, f->extra), where, cgw);
     }
     switch (f->code) {
     case AERO_D_MARGIN_NEGATIVE:
@@ -664,20 +681,20 @@ static void margin_sentence(const aerod_text_ctx *r, const aero_stability_result
                  changes);
         break;
     case AERO_D_MARGIN_BELOW_MINIMUM:
-        snprintf(b, cap, "%s, under the minimum of %g calibres%s%s", head, f->limit,
+        snprintf(b, cap, "%s, under the minimum of %s calibres%s%s", head, G(6, f->limit),
                  f->limit == AERO_STAB_MIN_MARGIN ? " (the paper's one calibre, section 4)"
                                                   : " in force",
                  changes);
         break;
     default:
         if (rec->overridden)
-            snprintf(b, cap, "%s, under the recommended margin of %g calibres in force%s", head,
-                     f->limit, changes);
+            snprintf(b, cap, "%s, under the recommended margin of %s calibres in force%s", head,
+                     G(6, f->limit), changes);
         else
             snprintf(b, cap,
-                     "%s, under the %g calibres the paper's table (its Ref. 5) suggests for a %s "
+                     "%s, under the %s calibres the paper's table (its Ref. 5) suggests for a %s "
                      "flight, stage %d%s%s",
-                     head, f->limit, TABLE_ROWS[rec->governing], rec->stage,
+                     head, G(6, f->limit), TABLE_ROWS[rec->governing], rec->stage,
                      rec->slender ? ", with 1.0 added for a very long, slender vehicle" : "",
                      changes);
         break;
@@ -698,123 +715,123 @@ static void stability_sentence(const aerod_text_ctx *r, const aero_stability_res
         snprintf(b, cap,
                  "no CG is given (vehicle.mass.cg, vehicle.mass.cg_burnout or "
                  "flight.cg_positions): the stability cannot be established; the Barrowman CP "
-                 "lies at %g %s, so the CG must lie ahead of %g %s for the minimum margin and of "
-                 "%g %s for the recommended one",
-                 L1(r, f->value), u, L1(r, f->extra), u, L1(r, f->limit), u);
+                 "lies at %s %s, so the CG must lie ahead of %s %s for the minimum margin and of "
+                 "%s %s for the recommended one",
+                 G(6, L1(r, f->value)), u, G(6, L1(r, f->extra)), u, G(6, L1(r, f->limit)), u);
         break;
     case AERO_D_NO_FINS:
         snprintf(b, cap,
                  "the vehicle has no fins: a body alone has its centre of pressure near the nose "
-                 "(Barrowman: %g %s from the tip), ahead of where any CG lies, and is not "
+                 "(Barrowman: %s %s from the tip), ahead of where any CG lies, and is not "
                  "statically stable",
-                 L1(r, f->value), u);
+                 G(6, L1(r, f->value)), u);
         break;
     case AERO_D_MARGIN_NEGATIVE:
     case AERO_D_MARGIN_BELOW_MINIMUM:
     case AERO_D_MARGIN_BELOW_RECOMMENDED: margin_sentence(r, s, f, where, cgw, b, cap); break;
     case AERO_D_MARGIN_WEATHERCOCK:
         snprintf(b, cap,
-                 "the launch static margin is %.3g calibres (Barrowman) with %s, over %g: "
+                 "the launch static margin is %s calibres (Barrowman) with %s, over %s: "
                  "so stable a vehicle weathercocks, turning into the wind as it leaves the rail",
-                 f->value, cgw, f->limit);
+                 G(3, f->value), cgw, G(6, f->limit));
         break;
     case AERO_D_CG_MOVES_AFT:
         snprintf(b, cap,
-                 "the CG moves aft by %g %s over the burn, to %s: the static margin "
-                 "falls from %.3g calibres at launch to %.3g %s",
-                 L1(r, f->extra), u, cgw, f->limit, f->value, where);
+                 "the CG moves aft by %s %s over the burn, to %s: the static margin "
+                 "falls from %s calibres at launch to %s %s",
+                 G(6, L1(r, f->extra)), u, cgw, G(3, f->limit), G(3, f->value), where);
         break;
     case AERO_D_TRANSONIC_MARGIN_LOSS: {
         const aero_cg_stability *c = &s->cg[f->cg];
         snprintf(b, cap,
-                 "the static margin falls by %.3g calibres through the transonic zone, "
-                 "from %.3g at Mach %g to %.3g at Mach %g (extended method, %s)%s; the CP movement "
+                 "the static margin falls by %s calibres through the transonic zone, "
+                 "from %s at Mach %s to %s at Mach %s (extended method, %s)%s; the CP movement "
                  "in the zone is not modelled and the real loss may be larger",
-                 f->value, c->subsonic_max, c->subsonic_max_mach, c->transonic_min,
-                 c->transonic_min_mach, cgw,
+                 G(3, f->value), G(3, c->subsonic_max), G(6, c->subsonic_max_mach),
+                 G(3, c->transonic_min), G(6, c->transonic_min_mach), cgw,
                  f->value >= f->limit ? ": a large part of a calibre vanishes there" : "");
         break;
     }
     case AERO_D_TRANSONIC_NOT_ANALYSED:
         snprintf(b, cap,
                  "the flight goes transonic (%s) but the Mach sweep%s holds no point from "
-                 "Mach %g to %g, where stability is reduced: add the zone to conditions.mach",
+                 "Mach %s to %s, where stability is reduced: add the zone to conditions.mach",
                  rec->derived[AERO_PROFILE_TRANSONIC] ? "flight.peak_mach" : "flight.profile",
-                 s->has_peak_mach ? " inside the peak Mach" : "", f->limit, f->extra);
+                 s->has_peak_mach ? " inside the peak Mach" : "", G(6, f->limit), G(6, f->extra));
         break;
     case AERO_D_PEAK_MACH_BEYOND_SWEEP:
         snprintf(b, cap,
-                 "the peak Mach %g lies beyond the Mach sweep, which ends at Mach %g: the "
+                 "the peak Mach %s lies beyond the Mach sweep, which ends at Mach %s: the "
                  "margins between them are not checked",
-                 f->value, f->limit);
+                 G(6, f->value), G(6, f->limit));
         break;
     case AERO_D_SLENDER_VEHICLE:
         snprintf(b, cap,
-                 "the vehicle is %.3g calibres long, over %g: a very long, slender vehicle, "
-                 "for which the paper's table adds %g calibre to the suggested margin",
-                 f->value, f->limit, f->extra);
+                 "the vehicle is %s calibres long, over %s: a very long, slender vehicle, "
+                 "for which the paper's table adds %s calibre to the suggested margin",
+                 G(3, f->value), G(6, f->limit), G(6, f->extra));
         break;
     case AERO_D_ALPHA_MARGIN_BELOW_MINIMUM:
         snprintf(b, cap,
-                 "at Mach %g the static margin falls under %g calibres at an angle of "
-                 "attack of %.3g deg with %s",
-                 f->mach, f->limit, f->value, cgw);
+                 "at Mach %s the static margin falls under %s calibres at an angle of "
+                 "attack of %s deg with %s",
+                 G(6, f->mach), G(6, f->limit), G(3, f->value), cgw);
         break;
     case AERO_D_ALPHA_MARGIN_ZERO:
         snprintf(b, cap,
-                 "at Mach %g the static margin reaches zero at an angle of attack of %.3g "
+                 "at Mach %s the static margin reaches zero at an angle of attack of %s "
                  "deg with %s: a gust giving that angle makes the vehicle tumble",
-                 f->mach, f->value, cgw);
+                 G(6, f->mach), G(3, f->value), cgw);
         break;
     case AERO_D_GUST_ANGLE_HIGH:
-        snprintf(
-            b, cap,
-            "a gust of %g m/s at the rail-exit speed of %g m/s gives an angle of attack "
-            "of %.3g deg (equ. 3.2), over %g deg: Barrowman's small-angle assumption fails and "
-            "the launcher is too short; the rail-exit speed must be at least %.3g m/s",
-            s->gust.gust_speed, s->gust.rail_exit_speed, f->value, f->limit, f->extra);
+        snprintf(b, cap,
+                 "a gust of %s m/s at the rail-exit speed of %s m/s gives an angle of attack "
+                 "of %s deg (equ. 3.2), over %s deg: Barrowman's small-angle assumption fails and "
+                 "the launcher is too short; the rail-exit speed must be at least %s m/s",
+                 G(6, s->gust.gust_speed), G(6, s->gust.rail_exit_speed), G(3, f->value),
+                 G(6, f->limit), G(3, f->extra));
         break;
     case AERO_D_GUST_MARGIN_NEGATIVE:
         snprintf(b, cap,
-                 "at the gust angle of %.3g deg (Mach %g) the static margin is %.3g "
+                 "at the gust angle of %s deg (Mach %s) the static margin is %s "
                  "calibres with %s: the vehicle is unstable in that gust and can tumble at rail "
                  "exit",
-                 f->extra, f->mach, f->value, cgw);
+                 G(3, f->extra), G(6, f->mach), G(3, f->value), cgw);
         break;
     case AERO_D_GUST_MARGIN_BELOW_MINIMUM:
         snprintf(b, cap,
-                 "at the gust angle of %.3g deg (Mach %g) the static margin is %.3g "
-                 "calibres with %s, under the minimum of %g",
-                 f->extra, f->mach, f->value, cgw, f->limit);
+                 "at the gust angle of %s deg (Mach %s) the static margin is %s "
+                 "calibres with %s, under the minimum of %s",
+                 G(3, f->extra), G(6, f->mach), G(3, f->value), cgw, G(6, f->limit));
         break;
     case AERO_D_GUST_ANGLE_OUTSIDE_SWEEP:
         snprintf(b, cap,
-                 "the gust angle at rail exit is %.3g deg but the angle-of-attack sweep "
-                 "stops at %g deg: the margin at the gust angle is not known (extend "
+                 "the gust angle at rail exit is %s deg but the angle-of-attack sweep "
+                 "stops at %s deg: the margin at the gust angle is not known (extend "
                  "conditions.alpha_deg)",
-                 f->value, f->limit);
+                 G(3, f->value), G(6, f->limit));
         break;
     case AERO_D_FIN_ASPECT_RATIO:
         snprintf(b, cap,
-                 "fin set %zu has an aspect ratio of %.3g (two fins as one wing), outside "
-                 "%g to %g: its lift and CP at angle of attack, shaped on the Aspire fin's "
+                 "fin set %zu has an aspect ratio of %s (two fins as one wing), outside "
+                 "%s to %s: its lift and CP at angle of attack, shaped on the Aspire fin's "
                  "(aspect ratio 2.029), are uncertain",
-                 f->at.index, f->value, f->limit, f->extra);
+                 f->at.index, G(3, f->value), G(6, f->limit), G(6, f->extra));
         break;
     case AERO_D_FIN_THICKNESS:
         snprintf(b, cap,
-                 "fin set %zu is %g %s thick, %.3g of its mean aerodynamic chord, over "
-                 "%g: the ESDU fin data (93034, 90013) are for thin wings",
-                 f->at.index, L1(r, f->extra), u, f->value, f->limit);
+                 "fin set %zu is %s %s thick, %s of its mean aerodynamic chord, over "
+                 "%s: the ESDU fin data (93034, 90013) are for thin wings",
+                 f->at.index, G(6, L1(r, f->extra)), u, G(3, f->value), G(6, f->limit));
         break;
     case AERO_D_DAMPING_SINGLE_PLANE:
         if (s->damping.oscillates)
             snprintf(b, cap,
-                     "damping ratio %.3g, natural frequency %.3g Hz at %g m/s: this "
+                     "damping ratio %s, natural frequency %s Hz at %s m/s: this "
                      "single-plane analysis (pitch rotation only) underestimates the damping, "
                      "because the vehicle is also free to move laterally, which raises the "
                      "frequency and the damping (paper section 4, its Ref. 8)",
-                     f->value, f->extra, s->damping.speed);
+                     G(3, f->value), G(3, f->extra), G(6, s->damping.speed));
         else
             snprintf(b, cap,
                      "the damping moment is from a single-plane analysis (pitch rotation "
@@ -823,9 +840,9 @@ static void stability_sentence(const aerod_text_ctx *r, const aero_stability_res
         break;
     case AERO_D_DAMPING_NEGATIVE:
         snprintf(b, cap,
-                 "the damping moment coefficient is %.3g N m s/rad at Mach %.3g: the "
+                 "the damping moment coefficient is %s N m s/rad at Mach %s: the "
                  "pitch oscillation is not damped",
-                 f->value, f->mach);
+                 G(3, f->value), G(3, f->mach));
         break;
     case AERO_D_NO_PITCH_INERTIA:
         snprintf(b, cap,
@@ -846,33 +863,33 @@ static void implausible_sentence(const aero_diag *d, const aerod_unit *u, char *
     switch (d->code) {
     case AERO_D_FIN_SETS_SHARE_STATION:
         snprintf(b, cap,
-                 "the root chord of fin set %zu overlaps that of fin set %.0f over %g %s: the "
+                 "the root chord of fin set %zu overlaps that of fin set %.0f over %s %s: the "
                  "sets are taken as interleaved around the body (their fins must not coincide), "
                  "and each set's lift is computed alone, without the interference between the "
                  "sets",
-                 d->at.index, d->extra, v, n);
+                 d->at.index, d->extra, G(6, v), n);
         break;
     case AERO_D_FIN_SPAN_LARGE:
         snprintf(b, cap,
-                 "fin set %zu has a semi-span of %g %s, more than the vehicle's length (%g %s): "
+                 "fin set %zu has a semi-span of %s %s, more than the vehicle's length (%s %s): "
                  "no rocket's fin is that large against its body",
-                 d->at.index, v, n, lim, n);
+                 d->at.index, G(6, v), n, G(6, lim), n);
         break;
     case AERO_D_LAUNCH_GUIDE_LARGE:
         snprintf(b, cap,
-                 "%s %s is %g %s, more than the body's largest diameter (%g %s): a launch guide "
+                 "%s %s is %s %s, more than the body's largest diameter (%s %s): a launch guide "
                  "is a small fitting sized to the launcher (a lug to a rod of 1/8 to 1/2 inch, a "
                  "button to a 1010 or 1515 rail), and its drag is that of a small protuberance",
                  d->at.part == AERO_PART_LAUNCH_LUG ? "the launch lug's" : "a rail button's",
-                 aerod_field_name(d->at.field), v, n, dia, n);
+                 aerod_field_name(d->at.field), G(6, v), n, G(6, dia), n);
         break;
     case AERO_D_ROUGHNESS_LARGE:
         snprintf(b, cap,
-                 "a roughness height of %g %s is over 1/30 of the body's largest diameter "
-                 "(%g %s, so %g %s): the equivalent sand-grain roughness rests on Nikuradse's "
+                 "a roughness height of %s %s is over 1/30 of the body's largest diameter "
+                 "(%s %s, so %s %s): the equivalent sand-grain roughness rests on Nikuradse's "
                  "experiments, k/r 1/507 to 1/15; a coarser roughness is a change of shape, not "
                  "a surface finish, and its skin-friction drag is not known",
-                 v, n, dia, n, lim, n);
+                 G(6, v), n, G(6, dia), n, G(6, lim), n);
         break;
     default: snprintf(b, cap, "%s", aero_code_name(d->code)); break;
     }
@@ -889,14 +906,14 @@ static void units_sentence(const aero_diag *d, const aerod_unit *u, char *b, siz
     }
     double k = likely->metres / u->metres;   /* the figures read in the likely unit, in m */
     snprintf(b, cap,
-             "the vehicle is %g %s long with a reference diameter of %g %s: no rocket is that "
-             "size (%g to %g m long, %g mm to %g m across); read in %s it is %g m long and %g mm "
+             "the vehicle is %s %s long with a reference diameter of %s %s: no rocket is that "
+             "size (%s to %s m long, %s mm to %s m across); read in %s it is %s m long and %s mm "
              "across: are its lengths in \"%s\", not \"%s\"?",
-             aerod_shown(u, AEROD_Q_LENGTH, d->value), u->name,
-             aerod_shown(u, AEROD_Q_LENGTH, d->extra), u->name, AEROD_PLAUSIBLE_LENGTH_MIN,
-             AEROD_PLAUSIBLE_LENGTH_MAX, 1e3 * AEROD_PLAUSIBLE_DIAMETER_MIN,
-             AEROD_PLAUSIBLE_DIAMETER_MAX, likely->name, d->value * k, 1e3 * d->extra * k,
-             likely->name, u->name);
+             G(6, aerod_shown(u, AEROD_Q_LENGTH, d->value)), u->name,
+             G(6, aerod_shown(u, AEROD_Q_LENGTH, d->extra)), u->name,
+             G(6, AEROD_PLAUSIBLE_LENGTH_MIN), G(6, AEROD_PLAUSIBLE_LENGTH_MAX),
+             G(6, 1e3 * AEROD_PLAUSIBLE_DIAMETER_MIN), G(6, AEROD_PLAUSIBLE_DIAMETER_MAX),
+             likely->name, G(6, d->value * k), G(6, 1e3 * d->extra * k), likely->name, u->name);
 }
 
 void aerod_diag_message(const aero_diag *d, const aerod_text_ctx *ctx, char *buf, size_t cap)
@@ -922,21 +939,21 @@ void aerod_fin_model_reason(const aero_ext_fin *f, char *buf, size_t cap)
     bool aspire = f->model == AERO_FIN_MODEL_ASPIRE;
     if (f->planform != AERO_PLANFORM_TRAPEZOIDAL) {
         snprintf(buf, cap,
-                 "%s outline (aspect ratio %.3g, taper %.3g): the Aspire fin's ESDU tables are "
+                 "%s outline (aspect ratio %s, taper %s): the Aspire fin's ESDU tables are "
                  "for its trapezoid alone; Diederich below Mach 0.9, linear theory above, a "
                  "Hermite bridge between",
                  f->planform == AERO_PLANFORM_ELLIPTICAL ? "an elliptical" : "a free-form",
-                 f->aspect_ratio, f->taper);
+                 G(3, f->aspect_ratio), G(3, f->taper));
         return;
     }
     snprintf(buf, cap,
-             aspire ? "aspect ratio %.3g and taper %.3g are within %.0f %% and %.2g of the "
+             aspire ? "aspect ratio %s and taper %s are within %.0f %% and %s of the "
                       "Aspire fin's 2.029 and 0.327: its ESDU tables apply"
-                    : "aspect ratio %.3g and taper %.3g are not the Aspire fin's (2.029 within "
-                      "%.0f %%, 0.327 within %.2g, unswept trailing edge): Diederich below "
+                    : "aspect ratio %s and taper %s are not the Aspire fin's (2.029 within "
+                      "%.0f %%, 0.327 within %s, unswept trailing edge): Diederich below "
                       "Mach 0.9, linear theory above, a Hermite bridge between",
-             f->aspect_ratio, f->taper, AERO_ASPIRE_AR_TOLERANCE * 100.0,
-             AERO_ASPIRE_TAPER_TOLERANCE);
+             G(3, f->aspect_ratio), G(3, f->taper), AERO_ASPIRE_AR_TOLERANCE * 100.0,
+             G(2, AERO_ASPIRE_TAPER_TOLERANCE));
 }
 
 /* The caveat of the damping block (paper section 4, its Ref. 8). */
