@@ -350,8 +350,8 @@ static void g_matches_printf(void **state)
             }
         }
     }
-    const double edges[] = {0.0,    -0.0,     1e-4,     0.5,       1.0, 99.5,
-                            123456, 999999.5, HUGE_VAL, -HUGE_VAL, NAN};
+    const double edges[] = {0.0,    -0.0,     1e-4,     0.5,       1.0,        99.5,
+                            123456, 999999.5, HUGE_VAL, -HUGE_VAL, (double)NAN};
     for (size_t i = 0; i < COUNT(edges); ++i)
         check_g(edges[i], &checked);
     assert_true(checked > 3000000);
