@@ -195,6 +195,19 @@ static double from_bits(uint64_t u)
     return v;
 }
 
+/* check(v), then check of the 3 doubles either side of v. */
+static void with_neighbours(double v, void (*check)(double, long *), long *checked)
+{
+    double up = v, down = v;
+    check(v, checked);
+    for (int j = 0; j < 3; ++j) {
+        up = nextafter(up, HUGE_VAL);
+        down = nextafter(down, 0);
+        check(up, checked);
+        check(down, checked);
+    }
+}
+
 /* The worked examples of docs/method-notes.md §9 and the format's edges. */
 static void number_examples(void **state)
 {
@@ -258,14 +271,7 @@ static void numbers_match_the_oracle(void **state)
     for (int k = -330; k <= 308; ++k) {   /* 10^k and 3 doubles either side */
         char s[16];
         snprintf(s, sizeof s, "1e%d", k);
-        double p = strtod(s, NULL), up = p, down = p;
-        check_number(p, &checked);
-        for (int j = 0; j < 3; ++j) {
-            up = nextafter(up, HUGE_VAL);
-            down = nextafter(down, 0);
-            check_number(up, &checked);
-            check_number(down, &checked);
-        }
+        with_neighbours(strtod(s, NULL), check_number, &checked);
     }
     for (int i = 0; i < 20000; ++i)   /* subnormals */
         check_number(from_bits(next_random(&rng) >> 12), &checked);
@@ -340,14 +346,7 @@ static void g_matches_printf(void **state)
         for (int j = 0; j < 2; ++j) {
             char t[32];
             snprintf(t, sizeof t, j ? "9.999995e%d" : "1e%d", k);
-            double v = strtod(t, NULL), up = v, down = v;
-            check_g(v, &checked);
-            for (int n = 0; n < 3; ++n) {
-                up = nextafter(up, HUGE_VAL);
-                down = nextafter(down, 0);
-                check_g(up, &checked);
-                check_g(down, &checked);
-            }
+            with_neighbours(strtod(t, NULL), check_g, &checked);
         }
     }
     const double edges[] = {0.0,    -0.0,     1e-4,     0.5,       1.0,        99.5,

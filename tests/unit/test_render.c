@@ -83,15 +83,21 @@ static xmlDocPtr render(const aerod_analysis *a, aerod_image img)
     return doc;
 }
 
+/* Whether element n's attribute name is want. */
+static bool attr_is(xmlNodePtr n, const char *name, const char *want)
+{
+    xmlChar *v = xmlGetProp(n, (const xmlChar *)name);
+    bool hit = v && strcmp((const char *)v, want) == 0;
+    xmlFree(v);
+    return hit;
+}
+
 static xmlNodePtr find_id(xmlNodePtr n, const char *id)
 {
     for (; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE)
             continue;
-        xmlChar *v = xmlGetProp(n, (const xmlChar *)"id");
-        bool hit = v && strcmp((const char *)v, id) == 0;
-        xmlFree(v);
-        if (hit)
+        if (attr_is(n, "id", id))
             return n;
         xmlNodePtr c = find_id(n->children, id);
         if (c)
@@ -295,10 +301,7 @@ static void tick_scale(xmlNodePtr n, const char *cls, const char *pos, scale *s,
     for (; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE)
             continue;
-        xmlChar *c = xmlGetProp(n, (const xmlChar *)"class");
-        bool hit = c && strcmp((const char *)c, cls) == 0;
-        xmlFree(c);
-        if (hit) {
+        if (attr_is(n, "class", cls)) {
             xmlChar *text = xmlNodeGetContent(n);
             double v = strtod((const char *)text, NULL),
                    at = attr(xmlPreviousElementSibling(n), pos);
