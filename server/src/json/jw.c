@@ -54,22 +54,17 @@ void jw_object_end(jw *w) { close(w, '}'); }
 void jw_array(jw *w) { open(w, '['); }
 void jw_array_end(jw *w) { close(w, ']'); }
 
-/* The length of s up to its first byte JSON must escape (a control
- * character, '"' or '\\'), or its end: one table look-up a byte. */
-static size_t plain_length(const char *s)
+/* Whether any of s's n bytes must be escaped (a control character, '"' or
+ * '\\'): a loop without an exit, which the compiler vectorises, so that a
+ * message's hundred bytes cost a few instructions, not a few each. */
+static bool needs_escape(const char *s, size_t n)
 {
-    static const char plain[257] = "00000000000000000000000000000000"   /* 0x00: controls */
-                                   "11011111111111111111111111111111"   /* 0x20: '"' */
-                                   "11111111111111111111111111110111"   /* 0x40: '\\' */
-                                   "11111111111111111111111111111111"
-                                   "11111111111111111111111111111111"
-                                   "11111111111111111111111111111111"
-                                   "11111111111111111111111111111111"
-                                   "11111111111111111111111111111111";
-    size_t n = 0;
-    while (plain[(unsigned char)s[n]] == '1')
-        n++;
-    return n;
+    unsigned bad = 0;
+    for (size_t i = 0; i < n; ++i) {
+        unsigned char c = (unsigned char)s[i];
+        bad |= (unsigned)(c < 0x20) | (unsigned)(c == '"') | (unsigned)(c == '\\');
+    }
+    return bad != 0;
 }
 
 static void escaped(jw *w, const char *s)
@@ -95,46 +90,52 @@ static void escaped(jw *w, const char *s)
     put(w, run, (size_t)(s - run));
 }
 
-/* Writes the comma (k: 0 or 1), s (n bytes that need no escapes) quoted and
- * the colon of a key, and makes room for extra bytes after them, in one
- * append: where to write those, or NULL when the buffer failed. */
-static char *plain_quoted(jw *w, size_t k, const char *s, size_t n, bool key, size_t extra)
+/* The comma and s (n bytes that need no escapes) quoted, in one append. */
+static void plain_quoted(jw *w, size_t k, const char *s, size_t n)
 {
-    char *at = aerod_outbuf_extend(w->out, k + n + 2 + (size_t)key + extra);
+    char *at = aerod_outbuf_extend(w->out, k + n + 2);
     if (!at)
-        return NULL;
-    if (k)
-        *at++ = ',';
+        return;
+    *at = ',';
+    at += k;
     *at++ = '"';
     memcpy(at, s, n);
-    at += n;
-    *at++ = '"';
-    if (key)
-        *at++ = ':';
-    return at;
+    at[n] = '"';
 }
 
-/* The comma, s quoted, and a colon after a key: one append unless s has
- * bytes to escape (keys never do, few strings do). */
-static void quoted(jw *w, size_t k, const char *s, bool key)
+void jw_string(jw *w, const char *s)
 {
-    size_t n = plain_length(s);
-    if (s[n] == '\0') {
-        plain_quoted(w, k, s, n, key, 0);
+    size_t k = comma(w), n = strlen(s);
+    if (!needs_escape(s, n)) {   /* most strings */
+        plain_quoted(w, k, s, n);
         return;
     }
     put(w, &",\""[1 - k], 1 + k);
     escaped(w, s);
-    put(w, "\":", key ? 2 : 1);
+    put(w, "\"", 1);
 }
 
-void jw_key(jw *w, const char *key)
+char *jw_key_room(jw *w, size_t key_len, size_t extra)
 {
-    quoted(w, comma(w), key, true);
-    w->after_key = true;
+    size_t k = comma(w);
+    char *at = aerod_outbuf_extend(w->out, k + key_len + 3 + extra);
+    if (!at)
+        return NULL;
+    *at = ',';
+    at[k] = '"';
+    return at + k + 1;
 }
 
-void jw_string(jw *w, const char *s) { quoted(w, comma(w), s, false); }
+void jw_value_at(jw *w, char *at, double v)
+{
+    if (!isfinite(v)) {
+        w->non_finite = true;
+        memcpy(at, "null", 4);
+        aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - 4);
+        return;
+    }
+    aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - jw_format_number(v, at));
+}
 
 /* Exact powers of ten as doubles: every one up to 10^22 is representable, so
  * scaling by one is a single correctly rounded multiply or divide. */
@@ -159,21 +160,23 @@ static uint64_t bits_of(double v)
 static int decimal_exponent(double a)
 {
     int e2 = (int)(bits_of(a) >> 52) - 1023;   /* a > 0: no sign bit */
-    int e10 = e2 >= 0 ? (e2 * 78913) >> 18 : -((-e2 * 78913 + (1 << 18) - 1) >> 18);
+    /* floor(e2 78913 / 2^18) on a non-negative product: e2 + 2^18 adds
+     * exactly 78913 to the quotient, and no branch on e2's sign (as
+     * unpredictable along a reply as a number's being below one) */
+    int64_t biased = ((int64_t)e2 + (1 << 18)) * 78913;
+    int e10 = (int)(biased >> 18) - 78913;
     if (a >= DECADE[e10 + 5])
         e10++;
     return e10;
 }
 
-/* The nearest integer to x, halves up, for 1 <= x < 2^52: from the bits,
- * as llround() but without its call. */
-static uint64_t round_half_up(double x)
-{
-    uint64_t u = bits_of(x);
-    int drop = 52 - ((int)(u >> 52) - 1023);   /* fraction bits of x */
-    uint64_t mant = (u & ((UINT64_C(1) << 52) - 1)) | (UINT64_C(1) << 52);
-    return (mant + (UINT64_C(1) << (drop - 1))) >> drop;
-}
+/* The nearest integer to x, halves up, for 1 <= x < 2^52, as llround()
+ * without its call: x + 0.5 truncated. The sum is exact unless it reaches
+ * the next power of two 2^k, where it may round by half an ulp; it then
+ * lies in [2^k, 2^k + 0.5] either way, so its integer part is 2^k, exactly
+ * the exact sum's. (Below 1 the rounding can reach the next integer, as for
+ * 0.49999999999999994; x is never below 1 here.) */
+static uint64_t round_half_up(double x) { return (uint64_t)(int64_t)(x + 0.5); }
 
 /* a 10^shift, rounded to a double, then to an integer: the double rounding
  * the format has always had (docs/method-notes.md §9). */
@@ -205,18 +208,34 @@ static uint64_t pair(uint64_t k)
  * characters in the low six bytes of a word, the first in the lowest byte.
  * In a register, not in a buffer: the placing below takes them at a
  * varying offset, and a load spanning two earlier stores is not forwarded
- * from them but waits for them to reach the cache. */
+ * from them but waits for them to reach the cache. The pairs come from one
+ * fixed-point fraction, m / 10^4 with 32 fraction bits, each next pair one
+ * multiply by 100 away (the scheme of J. Jeaiii's itoa): 2^32 / 10^4 rounded
+ * up errs by 0.2704, so the fraction is high by at most 10^6 0.2704 / 2^32
+ * = 6.3e-5, which the two multiplies by 100 grow to 0.63 of a unit of the
+ * last pair: under one, so every pair is exact. */
 static uint64_t six_digits(uint64_t m)
 {
-    uint64_t low = m % 10000;
-    return pair(m / 10000) | pair(low / 100) << 16 | pair(low % 100) << 32;
+    const uint64_t low32 = (UINT64_C(1) << 32) - 1;
+    uint64_t y = m * UINT64_C(429497);   /* ceil(2^32 / 10^4) */
+    uint64_t d = pair(y >> 32);
+    y = (y & low32) * 100;
+    d |= pair(y >> 32) << 16;
+    y = (y & low32) * 100;
+    return d | pair(y >> 32) << 32;
+}
+
+/* How many of six_digits' characters are left without trailing zeros: the
+ * place of the last non-zero digit, found without a loop (the first digit
+ * is never zero). */
+static int significant_digits(uint64_t d)
+{
+    uint64_t values = d ^ UINT64_C(0x303030303030);   /* each digit's value */
+    return (63 - __builtin_clzll(values)) / 8 + 1;
 }
 
 /* The eight bytes of w at p, the lowest first: one store. */
 static void store8(char *p, uint64_t w) { memcpy(p, &w, sizeof w); }
-
-/* The character at place i (0 the first) of six_digits' word. */
-static char digit_at(uint64_t d, int i) { return (char)(d >> (8 * i)); }
 
 /* JW_DIGITS significant digits in plain decimal notation for 1e-4 <= |v| <
  * 1e15, without printf or libm: number formatting dominates the cost of a
@@ -247,10 +266,8 @@ static size_t format_fixed(double v, char *buf)
         memset(o + JW_DIGITS, '0', 10);
         return (size_t)(o - buf) + JW_DIGITS + (size_t)-shift;
     }
-    int keep = JW_DIGITS;   /* no trailing zeros, and no bare point */
-    while (digit_at(d, keep - 1) == '0')
-        keep--;
-    int int_digits = JW_DIGITS - shift;   /* <= 0 means "0.00ddd", down to -3 */
+    int keep = significant_digits(d);   /* no trailing zeros, and no bare point */
+    int int_digits = JW_DIGITS - shift; /* <= 0 means "0.00ddd", down to -3 */
     if (int_digits <= 0) {
         memcpy(o, "0.000", 5);
         o += 2 - int_digits;
@@ -265,7 +282,7 @@ static size_t format_fixed(double v, char *buf)
 size_t jw_format_number(double v, char *buf)
 {
     if (v == 0.0) {
-        buf[0] = '0';   /* no "-0" */
+        buf[0] = '0'; /* no "-0" */
         return 1;
     }
     size_t n = format_fixed(v, buf);
@@ -286,7 +303,7 @@ static bool g_digits(double a, int p, uint64_t *d, int *exponent)
 {
     int e10 = decimal_exponent(a), s = p - 1 - e10;
     if (s < 0)
-        return false;   /* 10^p or more: the exponent form */
+        return false; /* 10^p or more: the exponent form */
     double x = a * P10[s], frac = x - floor(x);
     if (fabs(frac - 0.5) < JW_G_TIE)
         return false;
@@ -312,10 +329,8 @@ const char *jw_g(char *buf, int digits, double v)
     char *o = buf;
     if (v < 0)
         *o++ = '-';
-    int keep = digits;   /* no trailing zeros, and no bare point */
-    while (keep > 1 && digit_at(d, keep - 1) == '0')
-        keep--;
-    int int_digits = e10 + 1;   /* <= 0 means "0.00ddd", down to -3 */
+    int keep = significant_digits(d); /* the digits past p are zeros */
+    int int_digits = e10 + 1; /* <= 0 means "0.00ddd", down to -3 */
     if (int_digits <= 0) {
         memcpy(o, "0.000", 5);
         o += 2 - int_digits;
@@ -338,17 +353,12 @@ const char *jw_g(char *buf, int digits, double v)
 void jw_number(jw *w, double v)
 {
     size_t k = comma(w);
-    if (!isfinite(v)) {
-        w->non_finite = true;
-        put(w, &",null"[1 - k], 4 + k);
-        return;
-    }
     /* Formatted in place: room for the longest, the rest given back. */
     char *at = aerod_outbuf_extend(w->out, k + JW_NUMBER_MAX);
     if (!at)
         return;
     *at = ',';
-    aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - jw_format_number(v, at + k));
+    jw_value_at(w, at + k, v);
 }
 
 void jw_number_or_null(jw *w, double v)
@@ -362,7 +372,7 @@ void jw_number_or_null(jw *w, double v)
 void jw_int(jw *w, long long v)
 {
     size_t k = comma(w);
-    char buf[24];   /* a comma, a sign and 19 digits */
+    char buf[24]; /* a comma, a sign and 19 digits */
     char *p = buf + sizeof buf;
     unsigned long long u = v < 0 ? 0ull - (unsigned long long)v : (unsigned long long)v;
     do
@@ -410,35 +420,6 @@ void jw_null(jw *w)
 {
     size_t k = comma(w);
     put(w, &",null"[1 - k], 4 + k);
-}
-
-void jw_kstring(jw *w, const char *key, const char *s)
-{
-    jw_key(w, key);
-    jw_string(w, s);
-}
-/* The key and a finite number in one append, the most common pair. */
-void jw_knumber(jw *w, const char *key, double v)
-{
-    size_t n = plain_length(key);
-    if (key[n] != '\0' || !isfinite(v)) {
-        jw_key(w, key);
-        jw_number(w, v);
-        return;
-    }
-    char *at = plain_quoted(w, comma(w), key, n, true, JW_NUMBER_MAX);
-    if (at)
-        aerod_outbuf_shrink(w->out, JW_NUMBER_MAX - jw_format_number(v, at));
-}
-void jw_kint(jw *w, const char *key, long long v)
-{
-    jw_key(w, key);
-    jw_int(w, v);
-}
-void jw_kbool(jw *w, const char *key, bool v)
-{
-    jw_key(w, key);
-    jw_bool(w, v);
 }
 
 bool jw_ok(const jw *w) { return !w->out->failed && !w->non_finite && w->depth == 0; }
