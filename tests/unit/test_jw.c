@@ -225,6 +225,11 @@ static void number_examples(void **state)
         {9.99999e-5, "9.99999e-05"},
         {9.999995e-5, "0.0001"},
         {1.234e-5, "1.234e-05"},
+        {9.80165e-07, "9.80165e-07"},
+        {-1.5e-10, "-1.5e-10"},
+        {1e-17, "1e-17"},
+        {1.23456789e-12, "1.23457e-12"},
+        {9.9999996e-17, "1e-16"},
         {1e15, "1e+15"},
         {999999999999999.9, "1000000000000000"},
         {123456789012345, "123457000000000"},
@@ -259,10 +264,15 @@ static void numbers_match_the_oracle(void **state)
         uint64_t biased = 1023 - 14 + r % 64;
         check_number(from_bits((biased << 52) | (r >> 12)), &checked);
     }
+    for (int i = 0; i < 300000; ++i) {   /* the exponent form written by jw, 2^-57 .. 2^-13 */
+        uint64_t r = next_random(&rng);
+        uint64_t biased = 1023 - 57 + r % 44;
+        check_number(from_bits((biased << 52) | (r >> 12)), &checked);
+    }
     for (int i = 0; i < 200000; ++i) {   /* ddddd.d5 10^k and the doubles either side */
         uint64_t r = next_random(&rng);
         char s[32];
-        snprintf(s, sizeof s, "%06d5e%d", (int)(100000 + r % 900000), (int)((r >> 32) % 24) - 11);
+        snprintf(s, sizeof s, "%06d5e%d", (int)(100000 + r % 900000), (int)((r >> 32) % 35) - 22);
         double v = strtod(s, NULL);
         check_number(v, &checked);
         check_number(nextafter(v, 0), &checked);
@@ -281,7 +291,7 @@ static void numbers_match_the_oracle(void **state)
         check_number((double)(next_random(&rng) >> 11), &checked);
     check_number(DBL_MAX, &checked);
     check_number(DBL_MIN, &checked);
-    assert_true(checked > 3500000);
+    assert_true(checked > 3800000);
 }
 
 static void limit_is_enforced(void **state)

@@ -139,10 +139,14 @@ void jw_value_at(jw *w, char *at, double v)
 
 /* Exact powers of ten as doubles: every one up to 10^22 is representable, so
  * scaling by one is a single correctly rounded multiply or divide. */
-static const double P10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10};
-/* Decimal exponent thresholds of the fixed range: 10^k for k = -4 .. 15. */
-static const double DECADE[] = {1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
-                                1e6,  1e7,  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+static const double P10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+/* Decimal exponent thresholds 10^k for k = -17 .. 15: the fixed range, and
+ * the small numbers whose scaling to six digits is by one exact power. */
+static const double DECADE[] = {1e-17, 1e-16, 1e-15, 1e-14, 1e-13, 1e-12, 1e-11, 1e-10, 1e-9,
+                                1e-8,  1e-7,  1e-6,  1e-5,  1e-4,  1e-3,  1e-2,  1e-1,  1e0,
+                                1e1,   1e2,   1e3,   1e4,   1e5,   1e6,   1e7,   1e8,   1e9,
+                                1e10,  1e11,  1e12,  1e13,  1e14,  1e15};
 
 static uint64_t bits_of(double v)
 {
@@ -151,7 +155,7 @@ static uint64_t bits_of(double v)
     return u;
 }
 
-/* floor(log10(a)) for 1e-4 <= a < 1e15, from the binary exponent e2 of a:
+/* floor(log10(a)) for 1e-17 <= a < 1e15, from the binary exponent e2 of a:
  * a lies in [2^e2, 2^(e2+1)), so its decimal exponent is floor(e2 log10 2) or
  * one more, and one comparison with a power of ten decides (the estimate
  * 78913 / 2^18 of log10 2 is the one of Adams, "Ryu: fast float-to-string
@@ -165,7 +169,7 @@ static int decimal_exponent(double a)
      * unpredictable along a reply as a number's being below one) */
     int64_t biased = ((int64_t)e2 + (1 << 18)) * 78913;
     int e10 = (int)(biased >> 18) - 78913;
-    if (a >= DECADE[e10 + 5])
+    if (a >= DECADE[e10 + 18])
         e10++;
     return e10;
 }
@@ -279,24 +283,12 @@ static size_t format_fixed(double v, char *buf)
     return (size_t)(o - buf) + (size_t)(keep > int_digits ? keep + 1 : int_digits);
 }
 
-size_t jw_format_number(double v, char *buf)
-{
-    if (v == 0.0) {
-        buf[0] = '0'; /* no "-0" */
-        return 1;
-    }
-    size_t n = format_fixed(v, buf);
-    if (n == 0)
-        n = (size_t)snprintf(buf, JW_NUMBER_MAX, "%.*g", JW_DIGITS, v);
-    return n;
-}
-
 /* The fraction x - floor(x) within this of a half leaves the rounding to
  * libc: x = a 10^s < 10^6 is one correctly rounded product, off by at most
  * 6e-11, so outside it the nearest integer is certain. */
 #define JW_G_TIE 1e-7
 
-/* The digits of %.*g (p <= JW_DIGITS) for 1e-4 <= a < 10^p as six digits
+/* The digits of %.*g (p <= JW_DIGITS) for 1e-17 <= a < 10^p as six digits
  * (p of them significant) and a's decimal exponent, or false where libc
  * decides: near a tie, or when the rounding carries into a new digit. */
 static bool g_digits(double a, int p, uint64_t *d, int *exponent)
@@ -314,6 +306,48 @@ static bool g_digits(double a, int p, uint64_t *d, int *exponent)
     *d = six_digits(m * (uint64_t)P10[JW_DIGITS - p]);
     *exponent = e10;
     return true;
+}
+
+/* "%.6g" of 1e-17 <= |v| < 1e-4, the exponent form ("9.80165e-07", a
+ * reply's small terms), from the digits of g_digits where they are certain:
+ * the scaling to six digits is then one multiply by an exact power of ten.
+ * Returns the length, or 0 where libc decides. */
+static size_t format_small(double v, char *buf)
+{
+    uint64_t d;
+    int e10;
+    if (!g_digits(fabs(v), JW_DIGITS, &d, &e10))
+        return 0;
+    char *o = buf;
+    if (v < 0)
+        *o++ = '-';
+    int keep = significant_digits(d);
+    store8(o, d);
+    if (keep > 1) {   /* d.ddddd */
+        o[1] = '.';
+        store8(o + 2, d >> 8);
+        o += keep + 1;
+    } else {
+        o += 1;
+    }
+    /* e-05 .. e-17: two digits, as printf writes them */
+    uint64_t exp = UINT64_C(0x2d65) | pair((uint64_t)-e10) << 16;
+    store8(o, exp);
+    return (size_t)(o - buf) + 4;
+}
+
+size_t jw_format_number(double v, char *buf)
+{
+    if (v == 0.0) {
+        buf[0] = '0'; /* no "-0" */
+        return 1;
+    }
+    size_t n = format_fixed(v, buf);
+    if (n == 0 && fabs(v) >= 1e-17 && fabs(v) < 1e-4)
+        n = format_small(v, buf);
+    if (n == 0)
+        n = (size_t)snprintf(buf, JW_NUMBER_MAX, "%.*g", JW_DIGITS, v);
+    return n;
 }
 
 const char *jw_g(char *buf, int digits, double v)
