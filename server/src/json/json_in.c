@@ -9,6 +9,7 @@
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "json/jw.h"
@@ -627,7 +628,9 @@ static bool is_bare_vehicle(const cJSON *root)
 bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
                          aerod_request *req, aerod_errors *errs)
 {
-    memset(req, 0, sizeof *req);
+    /* The sweeps are written before they are read (read_sweep fills what
+     * n_mach and n_alpha count): 16 kB not zeroed. */
+    memset(req, 0, offsetof(aerod_request, mach));
     errs->n = errs->total = 0;
     req->unit = aerod_unit_default();
     aero_case_defaults(&req->c);
