@@ -20,6 +20,15 @@ void walk_init(walk *w, aerod_errors *errs)
 static size_t push(walk *w, const char *seg, bool escape)
 {
     size_t saved = w->ptr_len;
+    /* Most segments need no escape and fit: one copy (every field of a
+     * request passes here, and few pointers are ever read). */
+    size_t plain = escape ? strcspn(seg, "~/") : strlen(seg);
+    if (seg[plain] == '\0' && saved + plain + 1 < sizeof w->ptr) {
+        w->ptr[saved] = '/';
+        memcpy(w->ptr + saved + 1, seg, plain + 1);
+        w->ptr_len = saved + plain + 1;
+        return saved;
+    }
     char buf[AEROD_POINTER_MAX];
     size_t n = 0;
     buf[n++] = '/';
