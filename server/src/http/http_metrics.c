@@ -100,7 +100,7 @@ static void put(aerod_outbuf *out, const char *fmt, ...)
     int n = vsnprintf(line, sizeof line, fmt, ap);
     va_end(ap);
     if (n < 0 || (size_t)n >= sizeof line)
-        out->failed = true;
+        aerod_outbuf_fail(out, false);
     else
         aerod_outbuf_append(out, line, (size_t)n);
 }

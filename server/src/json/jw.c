@@ -36,7 +36,7 @@ static void open(jw *w, char c)
     size_t k = comma(w);
     put(w, s + 1 - k, 1 + k);
     if (w->depth + 1 >= JW_MAX_DEPTH) {
-        w->out->failed = true;
+        aerod_outbuf_fail(w->out, false);
         return;
     }
     w->need_comma[++w->depth] = false;

@@ -12,12 +12,21 @@ void aerod_outbuf_init(aerod_outbuf *b, size_t limit)
     b->limit = limit;
     b->failed = false;
     b->no_memory = false;
+    b->room = 0;
 }
 
 void aerod_outbuf_free(aerod_outbuf *b)
 {
     aerod_free(b->data);
     aerod_outbuf_init(b, b->limit);
+}
+
+/* What an extend may take without the checks: below the capacity, which
+ * keeps a byte for the NUL, and below the limit. */
+static void set_room(aerod_outbuf *b)
+{
+    size_t end = b->cap < b->limit ? b->cap : b->limit;
+    b->room = b->failed || end <= b->len ? 0 : end - b->len;
 }
 
 void aerod_outbuf_reset(aerod_outbuf *b)
@@ -27,6 +36,14 @@ void aerod_outbuf_reset(aerod_outbuf *b)
     b->no_memory = false;
     if (b->data)
         b->data[0] = '\0';
+    set_room(b);
+}
+
+void aerod_outbuf_fail(aerod_outbuf *b, bool no_memory)
+{
+    b->failed = true;
+    b->no_memory = b->no_memory || no_memory;
+    b->room = 0;
 }
 
 /* Capacity for need bytes, doubling from 4096 (at most the limit). */
@@ -42,32 +59,28 @@ static bool grow(aerod_outbuf *b, size_t need)
         return false;
     b->data = p;
     b->cap = cap;
+    set_room(b);
     return true;
 }
 
-char *aerod_outbuf_extend(aerod_outbuf *b, size_t n)
+char *aerod_outbuf_extend_slow(aerod_outbuf *b, size_t n)
 {
     if (b->failed)
         return NULL;
     if (n >= b->limit - b->len || b->len >= b->limit) {
-        b->failed = true;
+        aerod_outbuf_fail(b, false);
         return NULL;
     }
     size_t need = b->len + n + 1;
     if (need > b->cap && !grow(b, need)) {
-        b->failed = b->no_memory = true;
+        aerod_outbuf_fail(b, true);
         return NULL;
     }
     char *at = b->data + b->len;
     b->len += n;
     b->data[b->len] = '\0';
+    set_room(b);
     return at;
-}
-
-void aerod_outbuf_shrink(aerod_outbuf *b, size_t n)
-{
-    b->len -= n;
-    b->data[b->len] = '\0';
 }
 
 bool aerod_outbuf_append(aerod_outbuf *b, const char *s, size_t n)
@@ -95,5 +108,6 @@ char *aerod_outbuf_take(aerod_outbuf *b, size_t *len)
     b->data = NULL;
     b->len = 0;
     b->cap = 0;
+    b->room = 0;
     return p;
 }

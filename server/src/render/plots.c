@@ -392,7 +392,7 @@ bool aerod_render_plot(const aerod_analysis *a, aerod_image img, aerod_outbuf *o
     size_t room = n > 2 ? n : 2; /* a column's: Barrowman's strip has two ends */
     double *col = aerod_malloc(sizeof *col * N_COLS * room);
     if (!col) {
-        out->failed = out->no_memory = true;
+        aerod_outbuf_fail(out, true);
         return false;
     }
     double *x = col + COL_X * room, *ya = col + COL_A * room, *lo = col + COL_A_LO * room,

@@ -59,8 +59,7 @@ static bool write_image(jw *w, const aerod_analysis *a, aerod_image i)
     if (ok) {
         jw_kstring(w, aerod_image_name(i), svg.data);
     } else if (svg.failed) {
-        w->out->failed = true; /* over the reply's limit, or out of memory */
-        w->out->no_memory = svg.no_memory;
+        aerod_outbuf_fail(w->out, svg.no_memory); /* over the reply's limit, or out of memory */
     } else {
         w->non_finite = true;
     }
