@@ -109,21 +109,24 @@ bool walk_object(walk *w, const cJSON *obj, const char *const *allowed, size_t n
         return false;
     }
     for (const cJSON *m = obj->child; m; m = m->next) {
-        size_t i = 0;
-        while (i < n && strcmp(allowed[i], m->string) != 0)
+        const char *key = m->string;
+        size_t i = 0;   /* the first bytes differ for most keys: no call for those */
+        while (i < n && (allowed[i][0] != key[0] || strcmp(allowed[i], key) != 0))
             ++i;
-        size_t saved = walk_push_key(w, m->string);
-        if (i == n) {
-            const char *hint = aerod_suggest(m->string, allowed, n);
+        if (i < n && !found[i]) {
+            found[i] = m;
+            continue;
+        }
+        size_t saved = walk_push_key(w, key);
+        if (i < n) {
+            walk_error(w, "duplicate_key", AEROD_MSG_APPEARS_MORE_THAN_ONCE);
+        } else {
+            const char *hint = aerod_suggest(key, allowed, n);
             if (hint)
                 walk_error(w, "unknown_field", AEROD_MSG_UNKNOWN_FIELD AEROD_MSG_DID_YOU_MEAN,
                            hint);
             else
                 walk_error(w, "unknown_field", AEROD_MSG_UNKNOWN_FIELD);
-        } else if (found[i]) {
-            walk_error(w, "duplicate_key", AEROD_MSG_APPEARS_MORE_THAN_ONCE);
-        } else {
-            found[i] = m;
         }
         walk_pop(w, saved);
         if (w->errs->n >= AEROD_MAX_ERRORS)
