@@ -54,8 +54,33 @@ static void flat_plate_friction(void **state)
     assert_rel(aeroi_cf_transitional(5e5 * (1 + 1e-9), 5e5), aeroi_cf_laminar(5e5), 1e-6);
     assert_rel(aeroi_cf_rough(1e-5), 3.2e-3, 1e-12);
     /* compressibility: (1 - 0.1 M^2) subsonic; at Mach 2 / (1 + 0.6)^0.58 */
-    assert_rel(aeroi_cf(1e7, 0.0, 0.0, 0.5), 3.00371e-3 * 0.975, 1e-5);
-    assert_rel(aeroi_cf(1e7, 0.0, 0.0, 2.0), 3.00371e-3 / pow(1.6, 0.58), 1e-5);
+    aero_drag_roughness smooth = aeroi_roughness(0.0);
+    assert_rel(aeroi_cf(aeroi_cf_turbulent(1e7), 1e7, &smooth, 0.5), 3.00371e-3 * 0.975, 1e-5);
+    assert_rel(aeroi_cf(aeroi_cf_turbulent(1e7), 1e7, &smooth, 2.0), 3.00371e-3 / pow(1.6, 0.58),
+               1e-5);
+    /* Prandtl's A once, as a sweep takes it: the same Cf */
+    assert_near(aeroi_transition_offset(5e5), 1613.8, 0.5);
+    assert_true(aeroi_transition_offset(0.0) == 0.0);
+    assert_true(aeroi_cf_transitional_with(1e7, 5e5, aeroi_transition_offset(5e5)) ==
+                aeroi_cf_transitional(1e7, 5e5));
+}
+
+/* The roughness terms by hand, eps/L = 1e-5: the critical Reynolds number
+ * 51 x (1e-5)^-1.039 = 51 x 10^5.195 = 7.99043e6, the fully rough Cf
+ * 3.2e-3 (above). Below it the surface is smooth; above, at Re = 1e8 and
+ * Mach 0.5, the smooth 0.455 / 8^2.58 x 0.975 = 2.07512e-3 is under the
+ * rough 3.2e-3 / (1 + 0.18 x 0.25) = 3.06220e-3, which wins. */
+static void roughness_terms(void **state)
+{
+    (void)state;
+    aero_drag_roughness r = aeroi_roughness(1e-5);
+    assert_rel(r.critical_re, 7.99043e6, 1e-5);
+    assert_rel(r.cf_rough, 3.2e-3, 1e-12);
+    double below = 7.9e6;
+    assert_rel(aeroi_cf(aeroi_cf_turbulent(below), below, &r, 0.5),
+               aeroi_cf_turbulent(below) * 0.975, 1e-15);
+    assert_rel(aeroi_cf(aeroi_cf_turbulent(1e8), 1e8, &r, 0.5), 3.06220e-3, 1e-5);
+    assert_rel(aeroi_cf_turbulent(1e8) * 0.975, 2.07512e-3, 1e-5);
 }
 
 /* Friction grows with roughness, and never falls below the smooth value. */
@@ -64,7 +89,8 @@ static void friction_monotonic_in_roughness(void **state)
     (void)state;
     double last = 0.0;
     for (double eps = 0.0; eps < 1e-3; eps = eps * 3.0 + 1e-7) {
-        double cf = aeroi_cf(3e7, 1e6, eps, 0.5);
+        aero_drag_roughness r = aeroi_roughness(eps);
+        double cf = aeroi_cf(aeroi_cf_transitional(3e7, 1e6), 3e7, &r, 0.5);
         assert_true(cf >= last);
         last = cf;
     }
@@ -367,6 +393,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(flat_plate_friction),
+        cmocka_unit_test(roughness_terms),
         cmocka_unit_test(friction_monotonic_in_roughness),
         cmocka_unit_test(wetted_areas),
         cmocka_unit_test(base_drag_by_hand),

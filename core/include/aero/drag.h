@@ -14,12 +14,23 @@
 
 AERO_BEGIN_DECLS
 
+/* A surface's roughness over its Reynolds length, which no Mach number
+ * changes: prepared once, so a sweep's points take none of its powers. */
+typedef struct {
+    double relative;     /* roughness / length; 0 for a smooth surface */
+    double critical_re;  /* 51 (eps/L)^-1.039: hydraulically smooth up to it */
+    double cf_rough;     /* the fully rough friction 0.032 (eps/L)^0.2 */
+} aero_drag_roughness;
+
 /* Vehicle-dependent quantities, filled once by aero_drag_prepare(). */
 typedef struct {
     aero_drag_input in;
     double length, area;          /* vehicle length, reference area */
     double nose_wetted, body_wetted;   /* body_wetted includes the nose */
     double fineness;              /* L / d */
+    double body_form_factor;      /* 60/f^3 + f/400 of that fineness */
+    aero_drag_roughness body_roughness;
+    double transition_offset;     /* Prandtl's A at the transition Reynolds number */
     double base_area;             /* aft end, after any separation penalty */
     double nozzle_area;
     double nose_half_angle;       /* equivalent cone atan(R / L_N) */
@@ -29,6 +40,8 @@ typedef struct {
         double wetted;            /* both faces of every fin */
         double mac;               /* Reynolds length */
         double t_c;               /* thickness / mean aerodynamic chord */
+        double form_factor;       /* 2 t/c + 60 (t/c)^4 */
+        aero_drag_roughness roughness;   /* over the mean aerodynamic chord */
         double le_area;           /* frontal area of the leading edges (span x thickness x n) */
         double te_area;           /* blunt trailing edges (square and rounded sections) */
         double cos2_le;           /* cos^2 of the leading-edge sweep */

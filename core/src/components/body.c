@@ -142,8 +142,7 @@ double aeroi_body_friction_drag(const aero_drag_setup *s, double cf_body)
  * conceptual approach", eq. 12.31, from Hoerner's data). */
 double aeroi_body_form_drag(const aero_drag_setup *s, double cf_body)
 {
-    return cf_body * s->body_wetted / s->area *
-           (60.0 / pow(s->fineness, 3.0) + 0.0025 * s->fineness);
+    return cf_body * s->body_wetted / s->area * s->body_form_factor;
 }
 
 /* Base pressure drag on the base area, power off: the blunt base's

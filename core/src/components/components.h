@@ -68,7 +68,7 @@ double aeroi_fin_lift(const aero_ext_fin *f, double raw);
 /* The raw CN of one ESDU wing at an angle (the Aspire fin's CN(alpha)). */
 double aeroi_fin_raw_cn(const aero_extended_setup *s, size_t i, const aeroi_angle *a,
                         aeroi_lookup_ctx *c);
-void aeroi_fin_drag_prepare(const aero_fin_set *f, const aero_fin_geometry *fg,
+void aeroi_fin_drag_prepare(const aero_fin_set *f, const aero_fin_geometry *fg, double roughness,
                             struct aero_drag_fin *d);
 /* The build-up's sums: friction and its form factors, the leading edges'
  * pressure drag, wave and base drag. */
@@ -76,8 +76,8 @@ typedef struct {
     double friction, form, pressure, wave, base;
 } aeroi_drag_terms;
 /* One fin set's drag terms at Mach m, added to the sums. */
-void aeroi_fin_drag(const struct aero_drag_fin *f, double re_per_metre, double roughness, double m,
-                    double area, aeroi_drag_terms *t);
+void aeroi_fin_drag(const struct aero_drag_fin *f, double re_per_metre, double m, double area,
+                    aeroi_drag_terms *t);
 
 /* Tangent-ogive planform coefficients of ESDU 77028: C_Pf (equ. 3.19 with
  * F of 3.20) and C_cf (3.30), for nose fineness L_N/d. */
@@ -98,10 +98,17 @@ double aeroi_cf_laminar(double re);
 double aeroi_cf_turbulent(double re);
 double aeroi_cf_transitional(double re, double re_tr);
 double aeroi_cf_rough(double relative_roughness);
-/* The build-up's Cf: the larger of the smooth (transitional or turbulent) and,
- * above the critical Reynolds number of the roughness, the roughness-limited
- * value, each corrected for compressibility at mach. */
-double aeroi_cf(double re, double re_tr, double relative_roughness, double mach);
+/* Prandtl's A of aeroi_cf_transitional for re_tr (0 for re_tr <= 0), and
+ * the transitional Cf with it given: what a sweep computes once. */
+double aeroi_transition_offset(double re_tr);
+double aeroi_cf_transitional_with(double re, double re_tr, double offset);
+/* The roughness terms of relative roughness eps / L. */
+aero_drag_roughness aeroi_roughness(double relative_roughness);
+/* The build-up's Cf from the smooth incompressible cf_smooth (transitional
+ * or turbulent) at Reynolds number re: the larger of it and, above the
+ * critical Reynolds number of the roughness r, the roughness-limited value,
+ * each corrected for compressibility at mach. */
+double aeroi_cf(double cf_smooth, double re, const aero_drag_roughness *r, double mach);
 
 /* ---- Fin-body carry-over (carry_over.c) -------------------------------- */
 

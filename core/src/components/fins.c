@@ -336,7 +336,7 @@ double aeroi_fin_raw_cn(const aero_extended_setup *s, size_t i, const aeroi_angl
 /* Any planform: its area and MAC from the geometry; its leading and
  * trailing edges face the flow over the span (span x thickness), at the
  * leading-edge sweep root to tip leading edge. */
-void aeroi_fin_drag_prepare(const aero_fin_set *f, const aero_fin_geometry *fg,
+void aeroi_fin_drag_prepare(const aero_fin_set *f, const aero_fin_geometry *fg, double roughness,
                             struct aero_drag_fin *d)
 {
     double t = f->has_thickness ? f->thickness : 0.0;
@@ -344,6 +344,8 @@ void aeroi_fin_drag_prepare(const aero_fin_set *f, const aero_fin_geometry *fg,
     d->wetted = 2.0 * d->planform;                     /* both faces (the paper) */
     d->mac = fg->mac_length;
     d->t_c = t / fg->mac_length;
+    d->form_factor = 2.0 * d->t_c + 60.0 * pow(d->t_c, 4.0);
+    d->roughness = aeroi_roughness(roughness / fg->mac_length);
     d->le_area = f->count * f->span * t;
     /* A rounded trailing edge has half a square one's base drag (Niskanen,
      * OpenRocket technical documentation, sec. 3.4.4, after Hoerner). */
@@ -392,12 +394,13 @@ static aeroi_wave_law wave_law(aero_fin_section section)
  * (the paper: the fins trip it); the thickness form factor 2 t/c + 60 (t/c)^4
  * (Hoerner ch. 6, eq. 6); the leading edge's pressure drag by section; the
  * blunt trailing edges' base drag. */
-void aeroi_fin_drag(const struct aero_drag_fin *f, double re_per_metre, double roughness, double m,
-                    double area, aeroi_drag_terms *t)
+void aeroi_fin_drag(const struct aero_drag_fin *f, double re_per_metre, double m, double area,
+                    aeroi_drag_terms *t)
 {
-    double cf = aeroi_cf(re_per_metre * f->mac, 0.0, roughness / f->mac, m);
+    double re = re_per_metre * f->mac;
+    double cf = aeroi_cf(aeroi_cf_turbulent(re), re, &f->roughness, m);
     t->friction += cf * f->wetted / area;
-    t->form += cf * f->wetted / area * (2.0 * f->t_c + 60.0 * pow(f->t_c, 4.0));
+    t->form += cf * f->wetted / area * f->form_factor;
     if (f->section == AERO_FIN_SQUARE)
         t->pressure += aeroi_blunt_cd(m) * f->cos2_le * f->le_area / area;
     else if (f->section == AERO_FIN_ROUNDED)

@@ -14,14 +14,23 @@ double aeroi_cf_turbulent(double re) { return 0.455 / pow(log10(re), 2.58); }
  * with A = re_tr (Cf_turb(re_tr) - Cf_lam(re_tr)), so the two join
  * continuously (A = 1700 for the classic re_tr = 5e5). re_tr <= 0 means
  * turbulent from the leading edge. */
-double aeroi_cf_transitional(double re, double re_tr)
+double aeroi_transition_offset(double re_tr)
+{
+    return re_tr > 0.0 ? re_tr * (aeroi_cf_turbulent(re_tr) - aeroi_cf_laminar(re_tr)) : 0.0;
+}
+
+double aeroi_cf_transitional_with(double re, double re_tr, double offset)
 {
     if (re_tr <= 0.0)
         return aeroi_cf_turbulent(re);
     if (re <= re_tr)
         return aeroi_cf_laminar(re);
-    double a = re_tr * (aeroi_cf_turbulent(re_tr) - aeroi_cf_laminar(re_tr));
-    return aeroi_cf_turbulent(re) - a / re;
+    return aeroi_cf_turbulent(re) - offset / re;
+}
+
+double aeroi_cf_transitional(double re, double re_tr)
+{
+    return aeroi_cf_transitional_with(re, re_tr, aeroi_transition_offset(re_tr));
 }
 
 /* Roughness-limited friction, fully rough regime: 0.032 (eps/L)^0.2
@@ -37,19 +46,32 @@ double aeroi_cf_rough(double relative_roughness)
  * Mach 0.9-1.1 so the friction has no jump. */
 static double smooth_compressibility(double m)
 {
-    double sub = 1.0 - 0.1 * m * m, sup = 1.0 / pow(1.0 + 0.15 * m * m, 0.58);
-    double t = fmin(fmax((m - 0.9) / 0.2, 0.0), 1.0);
+    double sub = 1.0 - 0.1 * m * m, t = fmin(fmax((m - 0.9) / 0.2, 0.0), 1.0);
+    if (t == 0.0)
+        return sub;   /* the blend's sub + (sup - sub) 0, exactly */
+    double sup = 1.0 / pow(1.0 + 0.15 * m * m, 0.58);
     return sub + (sup - sub) * t;
 }
 
 /* Below the critical Reynolds number 51 (eps/L)^-1.039 the roughness lies
  * inside the viscous sublayer and the surface is hydraulically smooth
  * (Niskanen eq. 3.82). */
-double aeroi_cf(double re, double re_tr, double relative_roughness, double mach)
+aero_drag_roughness aeroi_roughness(double relative_roughness)
 {
-    double smooth = aeroi_cf_transitional(re, re_tr) * smooth_compressibility(mach);
-    if (!(relative_roughness > 0.0) || re <= 51.0 * pow(relative_roughness, -1.039))
+    aero_drag_roughness r = {0.0, 0.0, 0.0};
+    if (relative_roughness > 0.0) {
+        r.relative = relative_roughness;
+        r.critical_re = 51.0 * pow(relative_roughness, -1.039);
+        r.cf_rough = aeroi_cf_rough(relative_roughness);
+    }
+    return r;
+}
+
+double aeroi_cf(double cf_smooth, double re, const aero_drag_roughness *r, double mach)
+{
+    double smooth = cf_smooth * smooth_compressibility(mach);
+    if (!(r->relative > 0.0) || re <= r->critical_re)
         return smooth;
-    double rough = aeroi_cf_rough(relative_roughness) / (1.0 + 0.18 * mach * mach);
+    double rough = r->cf_rough / (1.0 + 0.18 * mach * mach);
     return fmax(smooth, rough);
 }

@@ -36,6 +36,9 @@ aero_status aero_drag_prepare(const aero_prepared *p, aero_drag_setup *s, aero_d
     s->length = g->length;
     s->area = g->reference_area;
     s->fineness = g->length / g->reference_diameter;
+    s->body_form_factor = 60.0 / pow(s->fineness, 3.0) + 0.0025 * s->fineness;
+    s->body_roughness = aeroi_roughness(in->roughness / g->length);
+    s->transition_offset = aeroi_transition_offset(in->transition_reynolds);
     s->nose_wetted = g->nose.wetted_area;
     s->body_wetted = aeroi_body_wetted_area(v, g);
     double d_base = aeroi_base_diameter(v, g);
@@ -47,7 +50,7 @@ aero_status aero_drag_prepare(const aero_prepared *p, aero_drag_setup *s, aero_d
     s->nose_area = 0.25 * AERO_PI * v->nose.diameter * v->nose.diameter;
     s->n_fin_sets = v->n_fin_sets;
     for (size_t i = 0; i < v->n_fin_sets; ++i) {
-        aeroi_fin_drag_prepare(&v->fin_sets[i], &g->fin_sets[i], &s->fins[i]);
+        aeroi_fin_drag_prepare(&v->fin_sets[i], &g->fin_sets[i], in->roughness, &s->fins[i]);
         if (!v->fin_sets[i].has_thickness)
             aeroi_note_put(notes, AERO_D_FIN_THICKNESS_MISSING, AERO_INFO, AERO_PART_FIN_SET, i,
                            AERO_FIELD_THICKNESS, NULL, NULL, 0.0, 0.0, 0.0);
@@ -88,6 +91,22 @@ static double fittings_drag(const aero_drag_setup *s, double m, double cf_body)
     return exc;
 }
 
+/* The body's Cf at Reynolds number re: transitional where the flow is
+ * laminar near the nose (lam 1), turbulent where it is not (lam 0), blended
+ * between. A weight of 0 or 1 leaves the other law out, which adds exactly
+ * nothing to the blend, so it is not computed. */
+static double body_friction(const aero_drag_setup *s, double re, double lam, double m)
+{
+    const aero_drag_roughness *r = &s->body_roughness;
+    double re_tr = s->in.transition_reynolds;
+    double laminar = 0.0, turbulent = 0.0;
+    if (lam > 0.0)
+        laminar = aeroi_cf(aeroi_cf_transitional_with(re, re_tr, s->transition_offset), re, r, m);
+    if (lam < 1.0)
+        turbulent = aeroi_cf(aeroi_cf_turbulent(re), re, r, m);
+    return lam * laminar + (1.0 - lam) * turbulent;
+}
+
 aero_status aero_drag_at_mach(const aero_drag_setup *s, const aero_air *air, double mach,
                               aero_drag_point *out)
 {
@@ -96,7 +115,7 @@ aero_status aero_drag_at_mach(const aero_drag_setup *s, const aero_air *air, dou
     /* Mach 0 has no flow: friction is taken at Mach 0.01. */
     double m = fmax(mach, 0.01);
     double re_m = air->density * air->speed_of_sound * m / air->dynamic_viscosity;
-    double L = s->length, S = s->area, eps = s->in.roughness;
+    double L = s->length, S = s->area;
     out->mach = mach;
     out->reynolds = re_m * L;
 
@@ -104,15 +123,14 @@ aero_status aero_drag_at_mach(const aero_drag_setup *s, const aero_air *air, dou
      * layer at the nose from about Mach 0.8 (the paper); faded over 0.7-0.8. */
     double lam = fmin(fmax((0.8 - m) / 0.1, 0.0), 1.0);
     double re_tr = s->in.transition_reynolds;
-    double cf_body = lam * aeroi_cf(out->reynolds, re_tr, eps / L, m) +
-                     (1.0 - lam) * aeroi_cf(out->reynolds, 0.0, eps / L, m);
+    double cf_body = body_friction(s, out->reynolds, lam, m);
     double x_tr = re_tr / re_m;
     out->x_transition = lam > 0.0 ? fmin(x_tr, L) : (double)NAN;
 
     aeroi_drag_terms t = {aeroi_body_friction_drag(s, cf_body), aeroi_body_form_drag(s, cf_body),
                           0.0, aeroi_nose_wave_drag(s, m), 0.0};
     for (size_t i = 0; i < s->n_fin_sets; ++i)
-        aeroi_fin_drag(&s->fins[i], re_m, eps, m, S, &t);
+        aeroi_fin_drag(&s->fins[i], re_m, m, S, &t);
     aeroi_clamp c;   /* past Mach 8 the curves are held: the build-up is what matters there */
     aeroi_interp1(&AEROI_T_DRAG_GENERIC_OFF, mach, &out->generic_off, &c);
     aeroi_interp1(&AEROI_T_DRAG_GENERIC_ON, mach, &out->generic_on, &c);
