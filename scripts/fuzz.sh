@@ -3,7 +3,7 @@
 # preset (clang, ASan, UBSan), one process at a time:
 #   scripts/fuzz.sh [SECONDS]   replays every committed corpus fuzz/corpus/<target>/
 #                               through its target, then fuzzes each target for
-#                               SECONDS (default 60) from a copy of it: what CI runs
+#                               SECONDS (default 75) from a copy of it: what CI runs
 #   RUNS=N scripts/fuzz.sh      the long run: N executions per target instead, the
 #                               corpus growing in build/fuzz/corpus/<target>/
 # FUZZ_TARGETS="request http" limits either to those targets. A finding (crash,
@@ -11,7 +11,7 @@
 # build/fuzz/findings/<target>/ and makes the exit status non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-60}"
+seconds="${1:-75}"
 runs="${RUNS:-}"
 read -r -a targets <<<"${FUZZ_TARGETS:-request import motor http}"
 

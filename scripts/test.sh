@@ -5,7 +5,7 @@
 # each; checks the example vehicles' stability verdicts with the release
 # build, and builds its Debian package, installs it and runs the installed
 # aerod (scripts/test_package.sh); then replays the fuzz corpora and fuzzes
-# each target for a minute (scripts/fuzz.sh). This is the README's test
+# each target for 75 s (scripts/fuzz.sh). This is the README's test
 # command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,5 +33,5 @@ for preset in release clang asan; do
   fi
 done
 
-echo "== fuzzing: the committed corpora replayed, then 60 s per target ==" >&2
+echo "== fuzzing: the committed corpora replayed, then 75 s per target ==" >&2
 bash scripts/fuzz.sh
