@@ -130,11 +130,33 @@ static size_t number_length(const unsigned char *s, size_t n)
     return i;
 }
 
+/* How many bytes from s (n left) need no check: in a string, printable
+ * ASCII but the quote and the backslash; outside, JSON's whitespace. A body
+ * is mostly such runs, which a loop this tight takes at a byte a cycle. */
+static size_t string_run(const unsigned char *s, size_t n)
+{
+    size_t i = 0;
+    while (i < n && s[i] >= 0x20 && s[i] < 0x80 && s[i] != '"' && s[i] != '\\')
+        i++;
+    return i;
+}
+
+static size_t space_run(const unsigned char *s, size_t n)
+{
+    size_t i = 0;
+    while (i < n && (s[i] == ' ' || s[i] == '\n' || s[i] == '\t' || s[i] == '\r'))
+        i++;
+    return i;
+}
+
 const char *aerod_json_lex_check(const char *text, size_t len, size_t *offset)
 {
     const unsigned char *s = (const unsigned char *)text;
     bool in_string = false;
     for (size_t i = 0; i < len;) {
+        i += in_string ? string_run(s + i, len - i) : space_run(s + i, len - i);
+        if (i == len)
+            break;
         unsigned char c = s[i];
         *offset = i;
         if (c == 0)
