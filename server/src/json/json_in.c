@@ -628,9 +628,11 @@ static bool is_bare_vehicle(const cJSON *root)
 bool aerod_parse_request(const char *text, size_t len, const aerod_api_limits *limits,
                          aerod_request *req, aerod_errors *errs)
 {
-    /* The sweeps are written before they are read (read_sweep fills what
-     * n_mach and n_alpha count): 16 kB not zeroed. */
-    memset(req, 0, offsetof(aerod_request, mach));
+    /* The case is set whole by aero_case_defaults, and the sweeps are
+     * written before they are read (read_sweep fills what n_mach and n_alpha
+     * count): of 28 kB, only what lies between them is zeroed. */
+    memset((char *)req + offsetof(aerod_request, unit), 0,
+           offsetof(aerod_request, mach) - offsetof(aerod_request, unit));
     errs->n = errs->total = 0;
     req->unit = aerod_unit_default();
     aero_case_defaults(&req->c);
