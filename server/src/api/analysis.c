@@ -267,16 +267,20 @@ int aerod_analysis_run(aerod_run run, const aerod_request *req, bool sensitiviti
     *out = a;
     if (!a)
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
-    /* The diagnostics' store is written before it is read: 32 kB not zeroed. */
-    memset(a, 0, offsetof(aerod_analysis, diag_store));
+    /* The diagnostics' store is written before it is read, and the prepared
+     * case and the extended setup are written whole by the core (or zeroed
+     * below): 53 kB not zeroed. */
+    memset(a, 0, offsetof(aerod_analysis, p));
     a->unit = req->unit;
     memcpy(a->name, req->name, sizeof a->name);
     a->diags = aero_diags_over(a->diag_store, AEROD_MAX_DIAGS);
     aero_status st = aero_case_prepare(&req->c, &a->p, &a->diags);
-    if (st == AERO_E_INVALID)
-        return invalid(a, errs);
-    if (st != AERO_OK)
-        return internal_error(errs, AEROD_MSG_THE_CASE_COULD_NOT_BE);
+    if (st != AERO_OK) {   /* no setup will be prepared: neither holds anything to read */
+        memset(&a->p, 0, sizeof a->p);
+        memset(&a->setup, 0, sizeof a->setup);
+        return st == AERO_E_INVALID ? invalid(a, errs)
+                                    : internal_error(errs, AEROD_MSG_THE_CASE_COULD_NOT_BE);
+    }
     check_units(a);
     a->n_mach = a->p.c.conditions.n_mach;
     a->n_alpha = a->p.c.conditions.n_alpha;

@@ -23,9 +23,7 @@ typedef enum {
 struct aerod_analysis {
     const aerod_unit *unit;        /* the request's */
     char name[AEROD_MAX_NAME + 1];
-    aero_prepared p;               /* the case with its defaults, geometry, drag inputs */
     aero_barrowman_result barrowman;
-    aero_extended_setup setup;
     size_t n_mach, n_alpha;        /* the sweeps in force */
     double *mach_values, *alpha_values;   /* the sweeps, owned here */
     aero_extended_point *mach;
@@ -45,6 +43,11 @@ struct aerod_analysis {
     aero_unc_point *unc;
     aero_extended_point *envelope;   /* the envelope's points when the peak Mach cuts the sweep */
     aero_uncertainty_summary unc_summary;
+    /* Written whole by aero_case_prepare and aero_extended_prepare, the
+     * first steps of every analysis, and zeroed when they do not run: so
+     * not zeroed with the fields above (aerod_analysis_run). */
+    aero_prepared p;               /* the case with its defaults, geometry, drag inputs */
+    aero_extended_setup setup;
     aero_diag diag_store[AEROD_MAX_DIAGS];
     aero_diags diags;
 };
