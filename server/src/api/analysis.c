@@ -217,7 +217,7 @@ static int run_uncertainty(aerod_run run, bool sensitivities, aerod_analysis *a,
     return run_sensitivities(a, &in, errs);
 }
 
-static int run_methods(aerod_run run, bool sensitivities, aerod_analysis *a, aerod_errors *errs)
+static int run_steps(aerod_run run, bool sensitivities, aerod_analysis *a, aerod_errors *errs)
 {
     if (aero_extended_prepare(&a->p, &a->setup, &a->diags) != AERO_OK)
         return internal_error(errs, AEROD_MSG_THE_EXTENDED_METHOD_COULD_NOT);
@@ -243,6 +243,16 @@ static int run_methods(aerod_run run, bool sensitivities, aerod_analysis *a, aer
     return 0;
 }
 
+/* The steps; the stability result zeroed where its analysis, the last
+ * step, did not run to the end. */
+static int run_methods(aerod_run run, bool sensitivities, aerod_analysis *a, aerod_errors *errs)
+{
+    int status = run_steps(run, sensitivities, a, errs);
+    if (status != 0 || run == AEROD_RUN_VALIDATE)
+        memset(&a->stab, 0, sizeof a->stab);
+    return status;
+}
+
 /* A size no rocket has, in the request's unit, that another unit makes
  * plausible: the warning names that unit. The core is SI and knows no unit,
  * so this check is the edge's. */
@@ -260,6 +270,16 @@ static void check_units(aerod_analysis *a)
     aero_diag_add(&a->diags, &d);
 }
 
+/* No method will run: the core's parts it would have written hold nothing
+ * (the prepared case too unless it was prepared). */
+static void no_methods(aerod_analysis *a, bool prepared)
+{
+    if (!prepared)
+        memset(&a->p, 0, sizeof a->p);
+    memset(&a->setup, 0, sizeof a->setup);
+    memset(&a->stab, 0, sizeof a->stab);
+}
+
 int aerod_analysis_run(aerod_run run, const aerod_request *req, bool sensitivities,
                        aerod_analysis **out, aerod_errors *errs)
 {
@@ -268,24 +288,25 @@ int aerod_analysis_run(aerod_run run, const aerod_request *req, bool sensitiviti
     if (!a)
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
     /* The diagnostics' store is written before it is read, and the prepared
-     * case and the extended setup are written whole by the core (or zeroed
-     * below): 53 kB not zeroed. */
+     * case, the extended setup and the stability result are written whole by
+     * the core (or zeroed where it did not): 67 kB not zeroed. */
     memset(a, 0, offsetof(aerod_analysis, p));
     a->unit = req->unit;
     memcpy(a->name, req->name, sizeof a->name);
     a->diags = aero_diags_over(a->diag_store, AEROD_MAX_DIAGS);
     aero_status st = aero_case_prepare(&req->c, &a->p, &a->diags);
-    if (st != AERO_OK) {   /* no setup will be prepared: neither holds anything to read */
-        memset(&a->p, 0, sizeof a->p);
-        memset(&a->setup, 0, sizeof a->setup);
+    if (st != AERO_OK) {
+        no_methods(a, false);
         return st == AERO_E_INVALID ? invalid(a, errs)
                                     : internal_error(errs, AEROD_MSG_THE_CASE_COULD_NOT_BE);
     }
     check_units(a);
     a->n_mach = a->p.c.conditions.n_mach;
     a->n_alpha = a->p.c.conditions.n_alpha;
-    if (!allocate(a))
+    if (!allocate(a)) {
+        no_methods(a, true);
         return internal_error(errs, AEROD_MSG_OUT_OF_MEMORY);
+    }
     return run_methods(run, sensitivities, a, errs);
 }
 

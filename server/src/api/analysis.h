@@ -34,7 +34,6 @@ struct aerod_analysis {
     aero_drag_setup drag_setup;
     aero_drag_point *drag;         /* aligned with the Mach sweep */
     double drag_factor;            /* the calibration, 1 without one */
-    aero_stability_result stab;
     /* The margins' uncertainty (aero/uncertainty.h), with a CG: Barrowman's
      * point, then the envelope's Mach points; the sensitivities and changes
      * only when the perturbed analyses ran (has_sensitivities). */
@@ -43,11 +42,12 @@ struct aerod_analysis {
     aero_unc_point *unc;
     aero_extended_point *envelope;   /* the envelope's points when the peak Mach cuts the sweep */
     aero_uncertainty_summary unc_summary;
-    /* Written whole by aero_case_prepare and aero_extended_prepare, the
-     * first steps of every analysis, and zeroed when they do not run: so
+    /* Written whole by the core (aero_case_prepare, aero_extended_prepare,
+     * the stability analysis), and zeroed where it did not write them: so
      * not zeroed with the fields above (aerod_analysis_run). */
     aero_prepared p;               /* the case with its defaults, geometry, drag inputs */
     aero_extended_setup setup;
+    aero_stability_result stab;
     aero_diag diag_store[AEROD_MAX_DIAGS];
     aero_diags diags;
 };
