@@ -58,11 +58,13 @@ static void flat_plate_friction(void **state)
     assert_rel(aeroi_cf(aeroi_cf_turbulent(1e7), 1e7, &smooth, 0.5), 3.00371e-3 * 0.975, 1e-5);
     assert_rel(aeroi_cf(aeroi_cf_turbulent(1e7), 1e7, &smooth, 2.0), 3.00371e-3 / pow(1.6, 0.58),
                1e-5);
-    /* Prandtl's A once, as a sweep takes it: the same Cf */
+    /* Prandtl's A once, as a sweep takes it, gives the hand value above:
+     * 3.00371e-3 - 1613.8 / 1e7 = 2.84233e-3; no transition, no A */
     assert_near(aeroi_transition_offset(5e5), 1613.8, 0.5);
     assert_true(aeroi_transition_offset(0.0) == 0.0);
-    assert_true(aeroi_cf_transitional_with(1e7, 5e5, aeroi_transition_offset(5e5)) ==
-                aeroi_cf_transitional(1e7, 5e5));
+    assert_rel(aeroi_cf_transitional_with(1e7, 5e5, aeroi_transition_offset(5e5)), 2.84233e-3,
+               1e-5);
+    assert_rel(aeroi_cf_transitional_with(1e7, 0.0, 0.0), 3.00371e-3, 1e-5);
 }
 
 /* The roughness terms by hand, eps/L = 1e-5: the critical Reynolds number
