@@ -3,6 +3,7 @@
 #include "test_util.h"
 
 #include "aero/geometry.h"
+#include "model/haack_rule.h"
 #include "model/model.h"
 
 static aero_nose nose(aero_nose_shape s, double L, double d)
@@ -118,6 +119,36 @@ static void haack_hand_values(void **state)
     assert_rel(a.volume, PI * 0.0025 * 0.5 / 2.0, 1e-12);
     assert_rel(b.volume, PI * 0.0025 * 0.5 / 2.0 * (1.0 + 1.0 / 8.0), 1e-12);
     assert_rel(aero_nose_radius(&vk, 0.5), 0.05, 1e-12);
+}
+
+/* The tabulated Haack rule (haack_rule.c) is a Gauss rule on [0, sqrt(pi)]:
+ * 16 points on each of 3 panels integrate u^k exactly for k <= 31, to
+ * pi^((k+1)/2) / (k+1). Its sines and cosines belong to its nodes: with
+ * th = u^2, dth = 2u du, the integral of sin th over [0, pi] is 2 and that
+ * of cos th is 0; and each is libm's value at u^2. */
+static void haack_rule(void **state)
+{
+    (void)state;
+    for (int k = 0; k <= 31; ++k) {
+        double sum = 0.0;
+        for (int i = 0; i < AEROI_HAACK_PAIRS; ++i) {
+            const aeroi_haack_pair *p = &AEROI_HAACK_RULE[i];
+            sum += p->w * (pow(p->node[0].u, k) + pow(p->node[1].u, k));
+        }
+        assert_rel(sum, pow(PI, 0.5 * (k + 1)) / (k + 1), 1e-14);
+    }
+    double sin_sum = 0.0, cos_sum = 0.0;
+    for (int i = 0; i < AEROI_HAACK_PAIRS; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            const aeroi_haack_node *n = &AEROI_HAACK_RULE[i].node[j];
+            sin_sum += AEROI_HAACK_RULE[i].w * 2.0 * n->u * n->sin_th;
+            cos_sum += AEROI_HAACK_RULE[i].w * 2.0 * n->u * n->cos_th;
+            assert_rel(n->sin_th, sin(n->u * n->u), 1e-15);
+            assert_rel(n->cos_th, cos(n->u * n->u), 1e-15);
+        }
+    }
+    assert_rel(sin_sum, 2.0, 1e-13);
+    assert_true(fabs(cos_sum) < 1e-13);
 }
 
 /* Every closed form agrees with the numerical integration of its own profile. */
@@ -307,6 +338,7 @@ int main(void)
         cmocka_unit_test(ellipsoid_hand_values),
         cmocka_unit_test(series_hand_values),
         cmocka_unit_test(haack_hand_values),
+        cmocka_unit_test(haack_rule),
         cmocka_unit_test(closed_forms_match_integration),
         cmocka_unit_test(slopes_match_the_profile),
         cmocka_unit_test(wetted_closed_forms),

@@ -4,6 +4,7 @@
 #include "aero/constants.h"
 #include "aero/geometry.h"
 #include "aero/vehicle.h"
+#include "model/haack_rule.h"
 #include "model/model.h"
 #include "numeric/quadrature.h"
 
@@ -65,17 +66,17 @@ static double arc_radius(const arc *a, double x)
     return a->yc + sqrt(fmax(a->rho * a->rho - u * u, 0.0));
 }
 
-/* Haack profile in th, x = L (1 - cos th) / 2. */
-static double haack_radius_theta(double R, double th, double C)
+/* Haack profile in th (s = sin th, c = cos th), x = L (1 - cos th) / 2. */
+static double haack_radius_theta(double R, double th, double s, double c, double C)
 {
-    double s = sin(th);
-    double v = th - s * cos(th) + C * s * s * s;   /* sin 2th / 2 = sin th cos th */
+    double v = th - s * c + C * s * s * s;   /* sin 2th / 2 = sin th cos th */
     return R / sqrt(AERO_PI) * sqrt(fmax(v, 0.0));
 }
 
 static double haack_radius(double R, double xi, double C)
 {
-    return haack_radius_theta(R, acos(1.0 - 2.0 * xi), C);
+    double th = acos(1.0 - 2.0 * xi);
+    return haack_radius_theta(R, th, sin(th), cos(th), C);
 }
 
 bool aero_nose_arc(const aero_nose *nose, aero_arc *out)
@@ -160,14 +161,13 @@ static double rx_of_x(double x, const void *ctx) { return aero_nose_radius(ctx, 
  * 2 pi r ds/du = 2 pi sqrt((r dx/dth)^2 + (r dr/dth)^2) 2u, where
  * r dr/dth = R^2 v'(th) / (2 pi), v' = sin^2 th (2 + 3 C cos th), has no
  * division by the vanishing radius. */
-static void haack_du(double u, const void *ctx, double *out)
+static void haack_du(const aero_nose *n, const aeroi_haack_node *at, double *out)
 {
-    const aero_nose *n = ctx;
-    double th = u * u, R = 0.5 * n->diameter, C = aero_nose_effective_parameter(n);
-    double s = sin(th), c = cos(th);
-    double r = haack_radius_theta(R, th, C);
+    double u = at->u, th = u * u, s = at->sin_th, c = at->cos_th;
+    double R = 0.5 * n->diameter, C = aero_nose_effective_parameter(n);
+    double r = haack_radius_theta(R, th, s, c, C);
     double r_du = r * n->length * s * u;
-    double x = 0.5 * n->length * (1.0 - cos(th));
+    double x = 0.5 * n->length * (1.0 - c);
     double r_drdth = R * R * s * s * (2.0 + 3.0 * C * c) / (2.0 * AERO_PI);
     out[0] = r_du;
     out[1] = r_du * x;
@@ -175,6 +175,21 @@ static void haack_du(double u, const void *ctx, double *out)
      * bounds, far from overflow, and hypot's scaling is a third of the cost */
     double a = 0.5 * r * n->length * s;
     out[2] = 2.0 * AERO_PI * sqrt(a * a + r_drdth * r_drdth) * 2.0 * u;
+}
+
+/* The three integrals of haack_du over u in [0, sqrt(pi)], by the tabulated
+ * rule: aeroi_integrate_gauss_n's sums, without a sine or cosine. */
+static void haack_moments(const aero_nose *n, double m[3])
+{
+    double lo[3], hi[3];
+    m[0] = m[1] = m[2] = 0.0;
+    for (int i = 0; i < AEROI_HAACK_PAIRS; ++i) {
+        const aeroi_haack_pair *p = &AEROI_HAACK_RULE[i];
+        haack_du(n, &p->node[0], lo);
+        haack_du(n, &p->node[1], hi);
+        for (int k = 0; k < 3; ++k)
+            m[k] += p->w * (lo[k] + hi[k]);
+    }
 }
 
 /* The power series' lateral area, r = R xi^n (0 < n < 1), in two parts
@@ -203,16 +218,16 @@ static void series_shallow(double w, const void *ctx, double *out)
     out[0] = 2.0 * AERO_PI * r * hypot(p->L * xi, p->n * r);
 }
 
-/* Panels of 16-point Gauss-Legendre: the Haack integrands in u are analytic.
- * Against 16 panels, over fineness 0.5 to 30 and C = 0, 1/3 and 0.6, 3
- * panels give every moment and the lateral area within 6e-16; 2 leave
+/* Panels of 16-point Gauss-Legendre. The Haack integrands in u are analytic:
+ * against 16 panels, over fineness 0.5 to 30 and C = 0, 1/3 and 0.6, the 3
+ * panels of the tabulated rule (haack_rule.h) give every moment and the lateral area within 6e-16; 2 leave
  * 3e-13 on the stubbiest nose with C = 0.6; the 4 used before cost a third
  * more, in every preparation. The power series' are analytic in
  * their variables, but as n -> 0 the profile turns into a disc and a
  * cylinder joined by a corner of radius ~ n R: 8 panels hold it to 1e-11
  * at n = 0.01 and 2e-6 at n = 0.001, the validation's smallest (the 1000
  * frustums before: 1e-4 and 6e-4). */
-enum { HAACK_PANELS = 3, SERIES_PANELS = 8 };
+enum { SERIES_PANELS = 8 };
 
 static double series_lateral(double L, double R, double n)
 {
@@ -355,7 +370,7 @@ aero_status aero_nose_solid(const aero_nose *nose, aero_solid *out)
          * closed form, nor has the lateral area: integrate in u = sqrt(th),
          * where the profile is smooth (haack_du). */
         double m[3];
-        aeroi_integrate_gauss_n(haack_du, nose, 0.0, sqrt(AERO_PI), HAACK_PANELS, 3, m);
+        haack_moments(nose, m);
         return solid_from_moments(0.5 * AERO_PI * R * R * L * (1.0 + 3.0 * p / 8.0), m[0], m[1],
                                   m[2], out);
     }
