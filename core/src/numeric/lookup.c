@@ -79,13 +79,6 @@ void aeroi_lookup2_at_notes(const aeroi_table2 *t, const aero_table_pos *x, cons
     pos_note(t->source, param_y, y, c);
 }
 
-double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
-                        const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c)
-{
-    aeroi_lookup2_at_notes(t, x, param_x, y, param_y, c);
-    return aeroi_interp2_at(t, x, y);
-}
-
 void aeroi_check_range(aero_code code, aero_severity sev, const char *source, const char *param,
                        double value, double lo, double hi, const aeroi_lookup_ctx *c)
 {

@@ -34,14 +34,24 @@ double aeroi_lookup2_value(const aeroi_table2 *t, double x, double y);
 void aeroi_lookup2_notes(const aeroi_table2 *t, double x, const char *param_x, double y,
                          const char *param_y, const aeroi_lookup_ctx *c);
 
-/* The look-up at positions located once on t's axes (aeroi_locate), for a
- * look-up repeated with one or both axes fixed: aeroi_lookup2's value and
- * notes. aeroi_lookup2_at_notes() adds the notes alone. */
-double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
-                        const aero_table_pos *y, const char *param_y, const aeroi_lookup_ctx *c);
+/* aeroi_lookup2_at_notes() adds the notes of a look-up at positions
+ * located once on t's axes (aeroi_locate): a note for each clamped one. */
 void aeroi_lookup2_at_notes(const aeroi_table2 *t, const aero_table_pos *x, const char *param_x,
                             const aero_table_pos *y, const char *param_y,
                             const aeroi_lookup_ctx *c);
+
+/* The look-up at such positions, for a look-up repeated with one or both
+ * axes fixed: aeroi_lookup2's value and notes. Inline, as the positions'
+ * interpolation is, because the extended method makes it some 300 times a
+ * vehicle; a position that is not ok is never clamped. */
+static inline double aeroi_lookup2_at(const aeroi_table2 *t, const aero_table_pos *x,
+                                      const char *param_x, const aero_table_pos *y,
+                                      const char *param_y, const aeroi_lookup_ctx *c)
+{
+    if (x->clamped || y->clamped)
+        aeroi_lookup2_at_notes(t, x, param_x, y, param_y, c);
+    return aeroi_interp2_at(t, x, y);
+}
 
 /* Adds a note about value and its range [lo, hi] at c's place. */
 void aeroi_note_at(aero_code code, aero_severity sev, const char *source, const char *param,
