@@ -119,6 +119,8 @@ void aeroi_note_put(aero_diags *sink, aero_code code, aero_severity severity, ae
                     size_t index, aero_field field, const char *source, const char *parameter,
                     double value, double lo, double hi)
 {
+    if (!sink)
+        return;   /* a preparation run for the uncertainty's perturbed cases wants none */
     aero_diag d = note(code, severity, part, index, field, source, parameter, value, lo, hi);
     aero_diag_add(sink, &d);
 }
