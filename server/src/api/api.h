@@ -6,6 +6,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "aero/stability.h"
 #include "api/errors.h"
 #include "csv/csv_out.h"
 #include "api/view.h"
@@ -18,8 +19,10 @@ typedef enum {
     AEROD_ROUTE_RENDER     /* POST /v1/render: the pictures (render/render.h), as SVG strings */
 } aerod_route;
 
-/* The hard cap of any sweep; the limits below may not exceed it. */
-#define AEROD_API_MAX_POINTS 1001
+/* The hard cap of any sweep; the limits below may not exceed it. It is the
+ * stability analysis's: that orders the angles on its stack, at most
+ * AERO_STAB_MAX_ALPHA of them; the Mach sweep has the same cap. */
+#define AEROD_API_MAX_POINTS AERO_STAB_MAX_ALPHA
 
 typedef struct aerod_analysis aerod_analysis;
 
