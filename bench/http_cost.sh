@@ -11,18 +11,8 @@ cd "$(dirname "$0")/.."
 aerod=${1:-build/release/server/aerod}
 secs=${2:-5}
 conns=${3:-64}
-command -v wrk >/dev/null || { sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo; $sudo apt-get install -y -qq wrk >/dev/null; }
-
-log=$(mktemp); lua=$(mktemp --suffix=.lua); out=$(mktemp)
-"$aerod" serve --port 0 --quiet 2>"$log" &
-pid=$!
-trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -f "$log" "$lua" "$out"' EXIT
-for _ in $(seq 50); do grep -q "listening on" "$log" && break; sleep 0.1; done
-port=$(sed -n 's/.*listening on [^ ]*:\([0-9]*\).*/\1/p' "$log" | head -1)
-[ -n "$port" ] || { echo "daemon did not start" >&2; cat "$log" >&2; exit 1; }
-
-body=$(tr -d '\n' < tests/data/alpha3.json | sed 's/\\/\\\\/g; s/"/\\"/g')
-printf 'wrk.method = "POST"\nwrk.headers["Content-Type"] = "application/json"\nwrk.body = "%s"\n' "$body" > "$lua"
+# shellcheck source=bench/daemon.sh
+. bench/daemon.sh
 
 tick=$(getconf CLK_TCK)
 cores=$(nproc)
