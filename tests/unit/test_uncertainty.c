@@ -338,6 +338,89 @@ static void fin_path_is_a_full_analysis(void **state)
     free(pt);
 }
 
+/* The boat-tail vehicle with a shoulder (a transition from 0.10 to 0.12 m
+ * ahead of its fins) and canards ahead of the shoulder: two fin sets and
+ * two transitions, for the terms the nose-length path moves aft. */
+static aero_vehicle shouldered_with_canards(void)
+{
+    aero_vehicle v = hpr_boattail();
+    v.n_body = 4;
+    v.body[0] = (aero_body){
+        .type = AERO_BODY_TUBE, .length = 0.60, .fore_diameter = 0.10, .aft_diameter = 0.10};
+    v.body[1] = (aero_body){
+        .type = AERO_BODY_TRANSITION, .length = 0.10, .fore_diameter = 0.10, .aft_diameter = 0.12};
+    v.body[2] = (aero_body){
+        .type = AERO_BODY_TUBE, .length = 0.70, .fore_diameter = 0.12, .aft_diameter = 0.12};
+    v.body[3] = (aero_body){
+        .type = AERO_BODY_TRANSITION, .length = 0.10, .fore_diameter = 0.12, .aft_diameter = 0.10};
+    v.n_fin_sets = 2;
+    v.fin_sets[1] = (aero_fin_set){.count = 4,
+                                   .root_chord = 0.08,
+                                   .tip_chord = 0.04,
+                                   .span = 0.05,
+                                   .sweep_kind = AERO_SWEEP_ANGLE,
+                                   .sweep = 30.0 * AERO_PI / 180.0,
+                                   .cross_section = AERO_FIN_SQUARE,
+                                   .position = 0.70};
+    return v;
+}
+
+/* The nose-length path against a full analysis of the longer vehicle (its
+ * nose longer by h, every fin set and CG moved aft by h): the geometry
+ * equals bit for bit, and the CP at every Mach within 1e-14 of it (its
+ * terms aft of the nose are the nominal ones moved aft, so their CPs round
+ * differently), for every vehicle of vehicles.h (a boat-tail, free-form
+ * and elliptical fins, ogive and von Karman noses) and one with canards and
+ * a shoulder. */
+static void nose_path_is_a_full_analysis(void **state)
+{
+    (void)state;
+    aero_vehicle (*const vehicles[])(void) = {alpha3,         hpr_boattail,
+                                              aspire_vehicle, alpha3_elliptical,
+                                              alpha3_outline, shouldered_with_canards};
+    const double mach[] = {0.0, 0.5, 0.95, 1.05, 1.15, 1.3, 2.0, 4.0};
+    const double steps[] = {1e-3, -2e-3};
+    aero_prepared *p = calloc(3, sizeof *p);
+    aero_extended_setup *s = calloc(3, sizeof *s);
+    aero_extended_point *pt = calloc(2, sizeof *pt);
+    assert_true(p && s && pt);
+    for (size_t v = 0; v < COUNT(vehicles); ++v) {
+        aero_case c;
+        aero_case_defaults(&c);
+        c.vehicle = vehicles[v]();
+        assert_int_equal(aero_case_prepare(&c, &p[0], NULL), AERO_OK);
+        assert_int_equal(aero_extended_prepare(&p[0], &s[0], NULL), AERO_OK);
+        for (size_t j = 0; j < COUNT(steps); ++j) {
+            double h = steps[j];
+            aero_case full = p[0].c;
+            full.vehicle.nose.length += h;
+            for (size_t f = 0; f < full.vehicle.n_fin_sets; ++f)
+                full.vehicle.fin_sets[f].position += h;
+            full.vehicle.mass.cg += h;
+            full.vehicle.mass.cg_burnout += h;
+            aeroi_prepared_copy(&p[2], &p[0]);
+            p[2].c.vehicle = full.vehicle;
+            assert_int_equal(aero_case_prepare(&full, &p[1], NULL), AERO_OK);
+            assert_int_equal(aeroi_case_reprepare_geometry(&p[2]), AERO_OK);
+            assert_memory_equal(&p[1].geometry, &p[2].geometry, sizeof p[1].geometry);
+            assert_int_equal(aero_extended_prepare(&p[1], &s[1], NULL), AERO_OK);
+            aeroi_extended_prepare_body(&p[2], &s[2], NULL);
+            for (size_t k = 0; k < COUNT(mach); ++k) {
+                double fast = 0.0;
+                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], mach[k], &pt[0], NULL),
+                                 AERO_OK);
+                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], mach[k], &pt[1], NULL),
+                                 AERO_OK);
+                assert_int_equal(aeroi_extended_cp_nose(&s[2], &pt[0], h, &fast), AERO_OK);
+                assert_rel(fast, pt[1].cp, 1e-14);
+            }
+        }
+    }
+    free(p);
+    free(s);
+    free(pt);
+}
+
 /* The boat-tail vehicle with its CG at 1.40 m: about 1.35 cal of nominal
  * margin at its lowest, a calm flight's 1.0 recommended, and a band of
  * several tenths (the extended method's transonic CP band): it passes on
@@ -422,6 +505,7 @@ int main(void)
         cmocka_unit_test(sampled_agrees_with_linear),
         cmocka_unit_test(sensitivities_match_finite_differences),
         cmocka_unit_test(fin_path_is_a_full_analysis),
+        cmocka_unit_test(nose_path_is_a_full_analysis),
         cmocka_unit_test(passes_nominally_fails_worst_case),
         cmocka_unit_test(rejects_bad_tolerances),
         cmocka_unit_test(generator_is_splitmix64),

@@ -119,8 +119,10 @@ typedef struct {
  * fins alone are perturbed (span, root chord, position, thickness) is the
  * nominal one prepared again where the fins enter: fin_p, a copy of the
  * nominal prepared case with its fin sets changed, and fin_s, its setup,
- * whose body terms are the nominal point's; the nose length's cases are
- * prepared whole in c, p and s. */
+ * whose body terms are the nominal point's. The nose length's cases are
+ * copies of it in p whose geometry and body setup s are derived again, their
+ * terms aft of the nose the nominal point's moved aft; a sampled case is
+ * prepared whole in c, p and s (point holds its terms). */
 typedef struct {
     aero_case c;
     aero_prepared p;

@@ -8,10 +8,8 @@
 #include "components/components.h"
 #include "methods/extended_cp.h"
 
-aero_status aero_extended_prepare(const aero_prepared *p, aero_extended_setup *s, aero_diags *notes)
+void aeroi_extended_prepare_body(const aero_prepared *p, aero_extended_setup *s, aero_diags *notes)
 {
-    if (!p || !s)
-        return AERO_E_ARG;
     const aero_vehicle *v = &p->c.vehicle;
     const aero_geometry *g = &p->geometry;
     memset(s, 0, sizeof *s);
@@ -24,6 +22,15 @@ aero_status aero_extended_prepare(const aero_prepared *p, aero_extended_setup *s
     aeroi_forebody_prepare(v, g, s);
     aeroi_boattail_prepare(v, g, s, notes);
     aeroi_body_prepare(v, g, s);
+}
+
+aero_status aero_extended_prepare(const aero_prepared *p, aero_extended_setup *s, aero_diags *notes)
+{
+    if (!p || !s)
+        return AERO_E_ARG;
+    const aero_vehicle *v = &p->c.vehicle;
+    const aero_geometry *g = &p->geometry;
+    aeroi_extended_prepare_body(p, s, notes);
     aeroi_transitions_prepare(v, g, s, notes);
     aeroi_fins_prepare(v, g, s, notes);
     aeroi_forebody_applicability(s, notes);
@@ -183,6 +190,30 @@ aero_status aeroi_extended_cp(const aero_extended_setup *s, double mach,
     sums t = {0.0, 0.0, 0.0, 0.0};
     for (size_t i = 0; i < scratch->n; ++i)
         add_term(&t, &scratch->c[i]);
+    return cp_of(&t, cp);
+}
+
+aero_status aeroi_extended_cp_nose(const aero_extended_setup *s, const aero_extended_point *base,
+                                   double shift, double *cp)
+{
+    aeroi_lookup_ctx c = {NULL, AERO_PART_VEHICLE, 0, AERO_FIELD_NONE, base->mach, false, 0.0};
+    aero_ext_component body[4];
+    double reynolds;
+    body[0] = aeroi_forebody_at_mach(s, base->mach, &c);
+    body[1] = aeroi_crossflow_at_mach(s, base->mach, &c);
+    aeroi_viscous_at_mach(s, base->mach, &body[2], &reynolds, &c);
+    sums t = {0.0, 0.0, 0.0, 0.0};
+    for (size_t i = 0; i < base->n; ++i) {
+        aero_ext_component k = base->c[i];
+        switch (k.kind) {
+        case AERO_EXT_FOREBODY: k = body[0]; break;
+        case AERO_EXT_CROSSFLOW: k = body[1]; break;
+        case AERO_EXT_VISCOUS_DISPLACEMENT: k = body[2]; break;
+        case AERO_EXT_VISCOUS_FRICTION: k = body[3]; break;
+        default: k.cp += shift; break;   /* aft of the nose: moved with it */
+        }
+        add_term(&t, &k);
+    }
     return cp_of(&t, cp);
 }
 

@@ -201,8 +201,9 @@ static double thinnest(const aero_vehicle *v)
     return t;
 }
 
-/* Prepares work->c as work->p for the methods of in: AERO_E_INVALID when
- * it breaks a rule. One preparation serves both methods. */
+/* Prepares work->c (a sampled case) as work->p for the methods of in:
+ * AERO_E_INVALID when it breaks a rule. One preparation serves both
+ * methods. */
 static aero_status prepare_work(const aero_uncertainty_input *in, aero_uncertainty_work *w)
 {
     if (aero_case_prepare(&w->c, &w->p, NULL) != AERO_OK)
@@ -289,25 +290,53 @@ static aero_status fin_cp(const aero_uncertainty_input *in, aero_uncertainty_wor
     return aeroi_extended_cp_fins(&w->fin_s, ext_point(in, k), cp);
 }
 
-/* Prepares the case perturbed by h for input i: AERO_E_INVALID when it
- * breaks a rule (fins flush with the aft end moved aft, say). */
+/* The nominal case with its nose longer by h and all aft of it moved aft,
+ * prepared again where the nose enters (the rules, the geometry,
+ * Barrowman, the body's setup): AERO_E_INVALID when it breaks a rule. */
+static aero_status prepare_nose(const aero_uncertainty_input *in, aero_uncertainty_work *w,
+                                double h)
+{
+    aeroi_prepared_copy(&w->p, in->prepared);
+    perturb(&w->p.c, AERO_UNC_NOSE_LENGTH, h);
+    if (aeroi_case_reprepare_geometry(&w->p) != AERO_OK)
+        return AERO_E_INVALID;
+    aero_status st = in->barrowman ? aero_barrowman(&w->p, &w->barrowman) : AERO_OK;
+    if (st == AERO_OK && in->n_mach > 0)
+        aeroi_extended_prepare_body(&w->p, &w->s, NULL);
+    return st;
+}
+
+/* The CP at point k of the nose case prepared by h: Barrowman's, or the
+ * extended method's with the nominal point's terms aft of the nose. */
+static aero_status nose_cp(const aero_uncertainty_input *in, aero_uncertainty_work *w, size_t k,
+                           double h, double *cp)
+{
+    if (is_barrowman(in, k)) {
+        *cp = w->barrowman.cp;
+        return AERO_OK;
+    }
+    return aeroi_extended_cp_nose(&w->s, ext_point(in, k), h, cp);
+}
+
+/* Prepares the case perturbed by h for input i (a fin input or the nose
+ * length): AERO_E_INVALID when it breaks a rule (fins flush with the aft
+ * end moved aft, say). */
 static aero_status prepare_perturbed(const aero_uncertainty_input *in, aero_uncertainty_work *w,
                                      aero_unc_input i, double h)
 {
     if (fins_only(i))
         return prepare_fins(in, w, i, h, moves_cp(&in->prepared->c.vehicle, i));
-    w->c = in->prepared->c;
-    perturb(&w->c, i, h);
-    return prepare_work(in, w);
+    return prepare_nose(in, w, h);
 }
 
-/* The CP at point k of the case prepare_perturbed prepared for input i. */
+/* The CP at point k of the case prepare_perturbed prepared for input i
+ * and step h. */
 static aero_status perturbed_cp(const aero_uncertainty_input *in, aero_uncertainty_work *w,
-                                aero_unc_input i, size_t k, double *cp)
+                                aero_unc_input i, double h, size_t k, double *cp)
 {
     if (fins_only(i))
         return fin_cp(in, w, k, moves_cp(&in->prepared->c.vehicle, i), cp);
-    return work_cp(in, w, k, cp);
+    return nose_cp(in, w, k, h, cp);
 }
 
 /* cp_sensitivity[i] at every point by a central difference of step h, or
@@ -322,7 +351,7 @@ static aero_status difference(const aero_uncertainty_input *in, aero_uncertainty
     aero_status st = prepare_perturbed(in, w, i, h);
     bool plus = st == AERO_OK;
     for (size_t k = 0; plus && k < n; ++k) {
-        if ((st = perturbed_cp(in, w, i, k, &cp)) != AERO_OK)
+        if ((st = perturbed_cp(in, w, i, h, k, &cp)) != AERO_OK)
             return st;
         pts[k].cp_sensitivity[i] = cp;
     }
@@ -334,7 +363,7 @@ static aero_status difference(const aero_uncertainty_input *in, aero_uncertainty
         return st;
     for (size_t k = 0; k < n; ++k) {
         aero_unc_point *u = &pts[k];
-        if (minus && (st = perturbed_cp(in, w, i, k, &cp)) != AERO_OK)
+        if (minus && (st = perturbed_cp(in, w, i, -h, k, &cp)) != AERO_OK)
             return st;
         if (plus && minus)
             u->cp_sensitivity[i] = (u->cp_sensitivity[i] - cp) / (2.0 * h);

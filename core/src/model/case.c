@@ -522,6 +522,14 @@ void aeroi_prepared_copy(aero_prepared *dst, const aero_prepared *src)
         s->alpha = dst->default_alpha;
 }
 
+aero_status aeroi_case_reprepare_geometry(aero_prepared *p)
+{
+    if (validate(&p->c, NULL))
+        return AERO_E_INVALID;
+    memset(&p->geometry, 0, sizeof p->geometry);
+    return aeroi_geometry_compute(&p->c.vehicle, p->c.conditions.variant, &p->geometry);
+}
+
 aero_status aeroi_case_reprepare_fins(aero_prepared *p)
 {
     if (validate(&p->c, NULL))

@@ -24,6 +24,13 @@ void aeroi_prepared_copy(aero_prepared *dst, const aero_prepared *src);
  * AERO_E_INVALID when it breaks a rule. */
 aero_status aeroi_case_reprepare_fins(aero_prepared *p);
 
+/* p prepared again after a change of its lengths and positions alone (the
+ * nose-length cases): validated as aero_case_prepare validates a case (no
+ * diagnostics) and its geometry derived again, the rest kept (the fins'
+ * outlines, the drag's inputs and the air do not read them). AERO_E_INVALID
+ * when it breaks a rule. */
+aero_status aeroi_case_reprepare_geometry(aero_prepared *p);
+
 /* The slope dr/dx of the nose profile aero_nose_radius() at x in
  * [0, length] (clamped outside), in closed form for every shape; +infinity
  * at the tip of a profile that leaves it at a right angle (ellipse, power
