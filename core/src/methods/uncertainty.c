@@ -264,10 +264,12 @@ static aero_status prepare_fins(const aero_uncertainty_input *in, aero_uncertain
     for (size_t j = 0; j < v0->n_fin_sets; ++j)
         v->fin_sets[j] = v0->fin_sets[j];
     perturb(&w->fin_p.c, i, h);
+    /* A change that cannot move the CP needs only the rules: the next
+     * fin case copies the fin sets back and derives their geometry again. */
+    if (!cp_moves)
+        return aero_case_validate(&w->fin_p.c, NULL) == AERO_OK ? AERO_OK : AERO_E_INVALID;
     if (aeroi_case_reprepare_fins(&w->fin_p) != AERO_OK)
         return AERO_E_INVALID;
-    if (!cp_moves)
-        return AERO_OK;
     aero_status st = in->barrowman ? aero_barrowman(&w->fin_p, &w->barrowman) : AERO_OK;
     if (st == AERO_OK && in->n_mach > 0)
         aeroi_fins_prepare(v, &w->fin_p.geometry, &w->fin_s, NULL);
