@@ -275,69 +275,6 @@ static void sensitivities_match_finite_differences(void **state)
     free(f);
 }
 
-/* A fin perturbation's fast path against a full analysis of the perturbed
- * case (aero_case_prepare, aero_extended_prepare, aero_extended_at_mach):
- * the fins' geometry and the CP at every Mach equal bit for bit, for
- * every vehicle of vehicles.h and a span, chord and position change; the
- * fins of hpr_boattail moved 1 m aft, off the body, are invalid in both. */
-static void fin_path_is_a_full_analysis(void **state)
-{
-    (void)state;
-    aero_vehicle (*const vehicles[])(void) = {alpha3, hpr_boattail, aspire_vehicle,
-                                              alpha3_elliptical, alpha3_outline};
-    const double mach[] = {0.0, 0.5, 0.95, 1.05, 1.15, 1.3, 2.0, 4.0};
-    aero_prepared *p = calloc(3, sizeof *p);
-    aero_extended_setup *s = calloc(3, sizeof *s);
-    aero_extended_point *pt = calloc(2, sizeof *pt);
-    assert_true(p && s && pt);
-    for (size_t v = 0; v < COUNT(vehicles); ++v) {
-        aero_case c;
-        aero_case_defaults(&c);
-        c.vehicle = vehicles[v]();
-        assert_int_equal(aero_case_prepare(&c, &p[0], NULL), AERO_OK);
-        assert_int_equal(aero_extended_prepare(&p[0], &s[0], NULL), AERO_OK);
-        const aero_unc_input inputs[] = {AERO_UNC_FIN_SPAN, AERO_UNC_ROOT_CHORD,
-                                         AERO_UNC_FIN_POSITION};
-        for (size_t j = 0; j < COUNT(inputs); ++j) {
-            double h = j == 1 ? -2e-3 : 1e-3;
-            aero_case full = p[0].c;
-            perturbed(&full, inputs[j], h);
-            aeroi_prepared_copy(&p[2], &p[0]);
-            p[2].c.vehicle.fin_sets[0] = full.vehicle.fin_sets[0];
-            s[2] = s[0];
-            aero_status st = aero_case_prepare(&full, &p[1], NULL);
-            assert_int_equal(aeroi_case_reprepare_fins(&p[2]), st);
-            if (st != AERO_OK)
-                continue;
-            assert_memory_equal(&p[1].geometry.fin_sets[0], &p[2].geometry.fin_sets[0],
-                                sizeof p[1].geometry.fin_sets[0]);
-            assert_int_equal(aero_extended_prepare(&p[1], &s[1], NULL), AERO_OK);
-            aeroi_fins_prepare(&p[2].c.vehicle, &p[2].geometry, &s[2], NULL);
-            for (size_t k = 0; k < COUNT(mach); ++k) {
-                double fast = 0.0;
-                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], mach[k], &pt[0], NULL),
-                                 AERO_OK);
-                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], mach[k], &pt[1], NULL),
-                                 AERO_OK);
-                assert_int_equal(aeroi_extended_cp_fins(&s[2], &pt[0], &fast), AERO_OK);
-                assert_memory_equal(&fast, &pt[1].cp, sizeof fast);
-            }
-        }
-    }
-    aero_case off;
-    aero_case_defaults(&off);
-    off.vehicle = hpr_boattail();
-    assert_int_equal(aero_case_prepare(&off, &p[0], NULL), AERO_OK);
-    aeroi_prepared_copy(&p[2], &p[0]);
-    p[2].c.vehicle.fin_sets[0].position += 1.0;
-    off.vehicle.fin_sets[0].position += 1.0;
-    assert_int_equal(aero_case_prepare(&off, &p[1], NULL), AERO_E_INVALID);
-    assert_int_equal(aeroi_case_reprepare_fins(&p[2]), AERO_E_INVALID);
-    free(p);
-    free(s);
-    free(pt);
-}
-
 /* The boat-tail vehicle with a shoulder (a transition from 0.10 to 0.12 m
  * ahead of its fins) and canards ahead of the shoulder: two fin sets and
  * two transitions, for the terms the nose-length path moves aft. */
@@ -365,31 +302,96 @@ static aero_vehicle shouldered_with_canards(void)
     return v;
 }
 
+/* The vehicles the fast paths are held to whole analyses on, and the Mach
+ * numbers: every regime of the tables. */
+static aero_vehicle (*const PATH_VEHICLES[])(void) = {alpha3,         hpr_boattail,
+                                                      aspire_vehicle, alpha3_elliptical,
+                                                      alpha3_outline, shouldered_with_canards};
+static const double PATH_MACH[] = {0.0, 0.5, 0.95, 1.05, 1.15, 1.3, 2.0, 4.0};
+
+/* Vehicle v with every default, prepared into p with its setup s. */
+static void prepare_nominal(size_t v, aero_prepared *p, aero_extended_setup *s)
+{
+    aero_case c;
+    aero_case_defaults(&c);
+    c.vehicle = PATH_VEHICLES[v]();
+    assert_int_equal(aero_case_prepare(&c, p, NULL), AERO_OK);
+    assert_int_equal(aero_extended_prepare(p, s, NULL), AERO_OK);
+}
+
+/* A fin perturbation's fast path against a full analysis of the perturbed
+ * case (aero_case_prepare, aero_extended_prepare, aero_extended_at_mach):
+ * the fins' geometry and the CP at every Mach equal bit for bit, for
+ * every vehicle of PATH_VEHICLES and a span, chord and position change; the
+ * fins of hpr_boattail moved 1 m aft, off the body, are invalid in both. */
+static void fin_path_is_a_full_analysis(void **state)
+{
+    (void)state;
+    aero_prepared *p = calloc(3, sizeof *p);
+    aero_extended_setup *s = calloc(3, sizeof *s);
+    aero_extended_point *pt = calloc(2, sizeof *pt);
+    assert_true(p && s && pt);
+    for (size_t v = 0; v < COUNT(PATH_VEHICLES); ++v) {
+        prepare_nominal(v, &p[0], &s[0]);
+        const aero_unc_input inputs[] = {AERO_UNC_FIN_SPAN, AERO_UNC_ROOT_CHORD,
+                                         AERO_UNC_FIN_POSITION};
+        for (size_t j = 0; j < COUNT(inputs); ++j) {
+            double h = j == 1 ? -2e-3 : 1e-3;
+            aero_case full = p[0].c;
+            perturbed(&full, inputs[j], h);
+            aeroi_prepared_copy(&p[2], &p[0]);
+            p[2].c.vehicle.fin_sets[0] = full.vehicle.fin_sets[0];
+            s[2] = s[0];
+            aero_status st = aero_case_prepare(&full, &p[1], NULL);
+            assert_int_equal(aeroi_case_reprepare_fins(&p[2]), st);
+            if (st != AERO_OK)
+                continue;
+            assert_memory_equal(&p[1].geometry.fin_sets[0], &p[2].geometry.fin_sets[0],
+                                sizeof p[1].geometry.fin_sets[0]);
+            assert_int_equal(aero_extended_prepare(&p[1], &s[1], NULL), AERO_OK);
+            aeroi_fins_prepare(&p[2].c.vehicle, &p[2].geometry, &s[2], NULL);
+            for (size_t k = 0; k < COUNT(PATH_MACH); ++k) {
+                double fast = 0.0;
+                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], PATH_MACH[k], &pt[0], NULL),
+                                 AERO_OK);
+                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], PATH_MACH[k], &pt[1], NULL),
+                                 AERO_OK);
+                assert_int_equal(aeroi_extended_cp_fins(&s[2], &pt[0], &fast), AERO_OK);
+                assert_memory_equal(&fast, &pt[1].cp, sizeof fast);
+            }
+        }
+    }
+    aero_case off;
+    aero_case_defaults(&off);
+    off.vehicle = hpr_boattail();
+    assert_int_equal(aero_case_prepare(&off, &p[0], NULL), AERO_OK);
+    aeroi_prepared_copy(&p[2], &p[0]);
+    p[2].c.vehicle.fin_sets[0].position += 1.0;
+    off.vehicle.fin_sets[0].position += 1.0;
+    assert_int_equal(aero_case_prepare(&off, &p[1], NULL), AERO_E_INVALID);
+    assert_int_equal(aeroi_case_reprepare_fins(&p[2]), AERO_E_INVALID);
+    free(p);
+    free(s);
+    free(pt);
+}
+
 /* The nose-length path against a full analysis of the longer vehicle (its
  * nose longer by h, every fin set and CG moved aft by h): the geometry
  * equals bit for bit, and the CP at every Mach within 1e-14 of it (its
  * terms aft of the nose are the nominal ones moved aft, so their CPs round
- * differently), for every vehicle of vehicles.h (a boat-tail, free-form
- * and elliptical fins, ogive and von Karman noses) and one with canards and
- * a shoulder. */
+ * differently), for every vehicle of PATH_VEHICLES: vehicles.h's (a
+ * boat-tail, free-form and elliptical fins, ogive and von Karman noses) and
+ * one with canards and a shoulder. */
 static void nose_path_is_a_full_analysis(void **state)
 {
     (void)state;
-    aero_vehicle (*const vehicles[])(void) = {alpha3,         hpr_boattail,
-                                              aspire_vehicle, alpha3_elliptical,
-                                              alpha3_outline, shouldered_with_canards};
-    const double mach[] = {0.0, 0.5, 0.95, 1.05, 1.15, 1.3, 2.0, 4.0};
     const double steps[] = {1e-3, -2e-3};
     aero_prepared *p = calloc(3, sizeof *p);
     aero_extended_setup *s = calloc(3, sizeof *s);
     aero_extended_point *pt = calloc(2, sizeof *pt);
     assert_true(p && s && pt);
-    for (size_t v = 0; v < COUNT(vehicles); ++v) {
-        aero_case c;
-        aero_case_defaults(&c);
-        c.vehicle = vehicles[v]();
-        assert_int_equal(aero_case_prepare(&c, &p[0], NULL), AERO_OK);
-        assert_int_equal(aero_extended_prepare(&p[0], &s[0], NULL), AERO_OK);
+    for (size_t v = 0; v < COUNT(PATH_VEHICLES); ++v) {
+        prepare_nominal(v, &p[0], &s[0]);
         for (size_t j = 0; j < COUNT(steps); ++j) {
             double h = steps[j];
             aero_case full = p[0].c;
@@ -405,11 +407,11 @@ static void nose_path_is_a_full_analysis(void **state)
             assert_memory_equal(&p[1].geometry, &p[2].geometry, sizeof p[1].geometry);
             assert_int_equal(aero_extended_prepare(&p[1], &s[1], NULL), AERO_OK);
             aeroi_extended_prepare_body(&p[2], &s[2], NULL);
-            for (size_t k = 0; k < COUNT(mach); ++k) {
+            for (size_t k = 0; k < COUNT(PATH_MACH); ++k) {
                 double fast = 0.0;
-                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], mach[k], &pt[0], NULL),
+                assert_int_equal(aero_extended_at_mach(&s[0], &p[0], PATH_MACH[k], &pt[0], NULL),
                                  AERO_OK);
-                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], mach[k], &pt[1], NULL),
+                assert_int_equal(aero_extended_at_mach(&s[1], &p[1], PATH_MACH[k], &pt[1], NULL),
                                  AERO_OK);
                 assert_int_equal(aeroi_extended_cp_nose(&s[2], &pt[0], h, &fast), AERO_OK);
                 assert_rel(fast, pt[1].cp, 1e-14);
